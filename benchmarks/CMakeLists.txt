@@ -1,0 +1,12 @@
+# Micro-benchmarks (Google Benchmark); build them with the `bench` preset.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(FATAL_ERROR "agrimot: benchmarks need Google Benchmark; install it: apt-get install libbenchmark-dev")
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+
+foreach(topic assign track eval)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${topic}/CMakeLists.txt")
+    add_subdirectory(${topic})
+  endif()
+endforeach()

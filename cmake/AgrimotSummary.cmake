@@ -1,0 +1,18 @@
+# One line per optional part, so a configure log says what was built.
+set(agrimot_on "core")
+foreach(component IN LISTS AGRIMOT_COMPONENTS)
+  string(APPEND agrimot_on " ${component}")
+endforeach()
+set(agrimot_off "")
+foreach(name IO SIM OPENCV L515 ABB)
+  if(NOT AGRIMOT_WITH_${name})
+    string(TOLOWER ${name} lower)
+    string(APPEND agrimot_off " ${lower}")
+  endif()
+endforeach()
+if(agrimot_off STREQUAL "")
+  set(agrimot_off " none")
+endif()
+message(STATUS "agrimot ${PROJECT_VERSION}: components on: ${agrimot_on}; off:${agrimot_off}")
+message(STATUS "agrimot: tests ${AGRIMOT_BUILD_TESTS}, examples ${AGRIMOT_BUILD_EXAMPLES}, "
+               "benchmarks ${AGRIMOT_BUILD_BENCHMARKS}, install ${AGRIMOT_INSTALL}")

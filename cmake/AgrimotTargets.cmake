@@ -1,0 +1,50 @@
+# The library's targets. Every target is INTERFACE (header-only) and is reached through the same
+# agrimot::<name> ALIAS in-tree, through FetchContent / add_subdirectory, and once installed.
+
+include(GNUInstallDirs)
+
+# agrimot_interface_target(<target> <export-name> <include-root>)
+function(agrimot_interface_target target export_name include_root)
+  add_library(${target} INTERFACE)
+  add_library(agrimot::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_include_directories(${target} INTERFACE
+    $<BUILD_INTERFACE:${include_root}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} INTERFACE cxx_std_17)
+endfunction()
+
+agrimot_interface_target(agrimot agrimot "${PROJECT_SOURCE_DIR}/include")
+target_link_libraries(agrimot INTERFACE Eigen3::Eigen)
+set(AGRIMOT_COMPONENTS "")
+
+if(AGRIMOT_WITH_IO)
+  agrimot_interface_target(agrimot_io io "${PROJECT_SOURCE_DIR}/include")
+  target_link_libraries(agrimot_io INTERFACE agrimot nlohmann_json::nlohmann_json)
+  list(APPEND AGRIMOT_COMPONENTS io)
+endif()
+
+if(AGRIMOT_WITH_SIM)
+  agrimot_interface_target(agrimot_sim sim "${PROJECT_SOURCE_DIR}/include")
+  target_link_libraries(agrimot_sim INTERFACE agrimot)
+  list(APPEND AGRIMOT_COMPONENTS sim)
+endif()
+
+foreach(adapter opencv l515 abb)
+  string(TOUPPER ${adapter} upper)
+  if(AGRIMOT_WITH_${upper})
+    add_subdirectory(adapters/${adapter})
+    list(APPEND AGRIMOT_COMPONENTS ${adapter})
+  endif()
+endforeach()
+
+# Warning flags for the project's own translation units (tests, examples, benchmarks); never
+# exported, so consumers keep their own flags.
+add_library(agrimot_warnings INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(agrimot_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Wconversion -Wshadow $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:-Werror>)
+elseif(MSVC)
+  target_compile_options(agrimot_warnings INTERFACE
+    /W4 /permissive- $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:/WX>)
+endif()
