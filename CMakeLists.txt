@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.25)
 
 # The version lives in one place: include/agrimot/version.hpp.
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/agrimot/version.hpp" agrimot_version_lines

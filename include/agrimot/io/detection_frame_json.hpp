@@ -1,0 +1,107 @@
+#pragma once
+/// \file
+/// One frame of 3D detections as a JSON object, the input of agrimot-track:
+/// `{"frame": 1, "stamp": 0.0, "detections": [{"mean": [x, y, z], "cov": [9 numbers, row-major],
+///   "label": 0, "box": [x, y, w, h], "score": 0.9}]}`.
+/// label, box and score are optional (0, zero box, 1).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agrimot/core/error.hpp"
+#include "agrimot/track/detection.hpp"
+
+namespace agrimot::io {
+
+/// A parsed input frame.
+struct DetectionFrame {
+  std::int64_t frame = 0;
+  double stamp = 0;
+  std::vector<Detection3d> detections;
+};
+
+namespace detail {
+
+/// Thrown with the JSON path of the offending field; callers add file and line.
+inline void require(bool ok, const std::string& path, const std::string& problem) {
+  if (!ok) throw InvalidArgument(path + ": " + problem);
+}
+
+inline const nlohmann::json& field(const nlohmann::json& object, const char* key,
+                                   const std::string& path) {
+  const auto it = object.find(key);
+  require(it != object.end(), path + "." + key, "missing");
+  return *it;
+}
+
+inline double number(const nlohmann::json& value, const std::string& path) {
+  require(value.is_number(), path, "must be a number");
+  return value.get<double>();
+}
+
+/// Reads an array of exactly `n` numbers into out[0..n).
+inline void numbers(const nlohmann::json& value, std::size_t n, const std::string& path,
+                    double* out) {
+  require(value.is_array() && value.size() == n, path,
+          "must be an array of " + std::to_string(n) + " numbers");
+  for (std::size_t i = 0; i < n; ++i) out[i] = number(value[i], path + "[" + std::to_string(i) + "]");
+}
+
+inline Detection3d detection_from_json(const nlohmann::json& j, const std::string& path) {
+  require(j.is_object(), path, "must be an object");
+  Detection3d d;
+  numbers(field(j, "mean", path), 3, path + ".mean", d.position.mean.data());
+  double cov[9];
+  numbers(field(j, "cov", path), 9, path + ".cov", cov);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) d.position.cov(r, c) = cov[3 * r + c];
+  }
+  if (const auto it = j.find("label"); it != j.end()) {
+    require(it->is_number_integer(), path + ".label", "must be an integer");
+    d.label = it->get<int>();
+  }
+  if (const auto it = j.find("box"); it != j.end()) {
+    double box[4];
+    numbers(*it, 4, path + ".box", box);
+    d.box = {box[0], box[1], box[2], box[3]};
+  }
+  if (const auto it = j.find("score"); it != j.end()) d.score = number(*it, path + ".score");
+  return d;
+}
+
+}  // namespace detail
+
+/// Parses one frame; throws InvalidArgument naming the offending field (e.g. `detections[2].cov`).
+inline DetectionFrame detection_frame_from_json(const nlohmann::json& j) {
+  detail::require(j.is_object(), "frame", "must be a JSON object");
+  DetectionFrame out;
+  const auto& frame = detail::field(j, "frame", "");
+  detail::require(frame.is_number_integer(), "frame", "must be an integer");
+  out.frame = frame.get<std::int64_t>();
+  out.stamp = detail::number(detail::field(j, "stamp", ""), "stamp");
+  const auto& detections = detail::field(j, "detections", "");
+  detail::require(detections.is_array(), "detections", "must be an array");
+  out.detections.reserve(detections.size());
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    out.detections.push_back(
+        detail::detection_from_json(detections[i], "detections[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+/// Parses one line of newline-delimited JSON; throws ParseError(file, line, ...) on any problem.
+inline DetectionFrame parse_detection_frame(const std::string& text, const std::string& file,
+                                            std::size_t line) {
+  try {
+    return detection_frame_from_json(nlohmann::json::parse(text));
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(file, line, std::string("invalid JSON: ") + e.what());
+  } catch (const InvalidArgument& e) {
+    throw ParseError(file, line, e.what());
+  }
+}
+
+}  // namespace agrimot::io

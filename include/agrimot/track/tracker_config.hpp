@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// Every choice the tracker makes, with the paper's values and the ones we recommend.
+
+#include <optional>
+
+#include "agrimot/core/chi2.hpp"
+#include "agrimot/track/cost_model.hpp"
+#include "agrimot/track/gate_policy.hpp"
+
+namespace agrimot {
+
+/// Configuration of Tracker. Start from paper() or recommended() and change single fields.
+struct TrackerConfig {
+  /// Which covariance the association cost uses.
+  CostModel cost = CostModel::paper;
+  /// How the gate enters the assignment.
+  GatePolicy gate_policy = GatePolicy::forbid;
+  /// Largest squared Mahalanobis cost of an allowed pair.
+  double gate = chi2_quantile(0.95, 3);
+  /// Consecutive associations after birth before a track is confirmed; 0 confirms at birth.
+  int n_init = 1;
+  /// Consecutive misses after which a confirmed track is deleted; empty keeps it for ever.
+  std::optional<int> max_misses;
+  /// Process noise of the motion model: for ConstantPosition the variance q (m²) added per step,
+  /// for ConstantVelocity the white-acceleration spectral density (m²/s³).
+  double process_noise = 1e-3;
+  /// Least variance (m²) of a track's position along any axis; 0 disables the floor.
+  double covariance_floor = 0;
+  /// Gate of a second assignment between the tracks and detections the first one left unmatched.
+  /// It recovers true associations that the first gate rejects (one in twenty at 0.95) instead of
+  /// starting duplicate tracks from them, while confident pairs are settled first. 0 disables it.
+  double recovery_gate = 0;
+
+  /// Exactly the paper (§2.4): eq. (2) cost, χ²(0.95, 3 DoF) gate applied before the Hungarian
+  /// solve, tentative tracks dropped on their first miss, confirmed tracks never removed; the
+  /// process noise the authors' public tracker uses (1e-3 m² per step). n_init = 1.
+  static TrackerConfig paper() { return TrackerConfig{}; }
+
+  /// What we recommend (docs/tracking.md): innovation cost, a χ²(0.99) gate with a χ²(0.9999)
+  /// recovery pass, a (1 mm)² covariance floor and process noise of (0.3 mm)² per step.
+  static TrackerConfig recommended() {
+    TrackerConfig config;
+    config.cost = CostModel::innovation;
+    config.gate = chi2_quantile(0.99, 3);
+    config.recovery_gate = chi2_quantile(0.9999, 3);
+    config.process_noise = 1e-7;
+    config.covariance_floor = 1e-6;
+    return config;
+  }
+};
+
+}  // namespace agrimot

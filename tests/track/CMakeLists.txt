@@ -1,0 +1,15 @@
+agrimot_add_test(agrimot_track_tests
+  SOURCES
+    association_test.cpp
+    bad_input_test.cpp
+    five_fruits_test.cpp
+    lifecycle_test.cpp
+    motion_test.cpp)
+
+find_package(CLI11 CONFIG QUIET)
+if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO)
+  agrimot_add_test(agrimot_track_cli_tests SOURCES agrimot_track_cli_test.cpp LIBS agrimot::io)
+  target_compile_definitions(agrimot_track_cli_tests PRIVATE
+    AGRIMOT_TRACK_EXE="$<TARGET_FILE:agrimot-track>")
+  add_dependencies(agrimot_track_cli_tests agrimot-track)
+endif()
