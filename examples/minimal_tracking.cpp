@@ -27,8 +27,8 @@ int main() {
   for (const auto& t : tracker.tracks()) {
     const Eigen::Vector3d p = t.position().mean;
     std::printf("track %llu %s at (%.3f, %.3f, %.3f) m, %d hits\n",
-                static_cast<unsigned long long>(t.id()),
-                t.confirmed() ? "confirmed" : "tentative", p.x(), p.y(), p.z(), t.hits());
+                static_cast<unsigned long long>(t.id()), t.confirmed() ? "confirmed" : "tentative",
+                p.x(), p.y(), p.z(), t.hits());
   }
   return tracker.confirmed_count() == 2 ? 0 : 1;
 }

@@ -16,6 +16,8 @@ function(agrimot_add_test name)
   add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:agrimot_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 agrimot::agrimot ${arg_LIBS} agrimot_warnings)
   target_compile_definitions(${name} PRIVATE AGRIMOT_TEST_DATA_DIR="${AGRIMOT_TEST_DATA_DIR}")
+  # Catch2 and Eigen dominate compile time; parse them once per test executable.
+  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 

@@ -47,8 +47,7 @@ struct CommandResult {
 inline CommandResult run_command(const std::string& executable, const std::string& args,
                                  const ScratchDir& scratch) {
   const auto err_file = scratch / "stderr.txt";
-  const std::string cmd =
-      "\"" + executable + "\" " + args + " 2>\"" + err_file.string() + "\"";
+  const std::string cmd = "\"" + executable + "\" " + args + " 2>\"" + err_file.string() + "\"";
   const int status = std::system(cmd.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

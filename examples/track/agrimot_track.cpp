@@ -34,16 +34,16 @@ agrimot::TrackerConfig make_config(const Options& o) {
   if (o.n_init) config.n_init = *o.n_init;
   if (o.gate) config.gate = *o.gate;
   if (o.cost) {
-    config.cost = *o.cost == "innovation" ? agrimot::CostModel::innovation
-                                          : agrimot::CostModel::paper;
+    config.cost =
+        *o.cost == "innovation" ? agrimot::CostModel::innovation : agrimot::CostModel::paper;
   }
   return config;
 }
 
 /// Appends one MOTChallenge record per confirmed track that a detection of this frame went to,
 /// with that detection's box and score.
-void append_mot_records(const agrimot::io::DetectionFrame& frame, const agrimot::FrameResult& result,
-                        const agrimot::Tracker3d& tracker,
+void append_mot_records(const agrimot::io::DetectionFrame& frame,
+                        const agrimot::FrameResult& result, const agrimot::Tracker3d& tracker,
                         std::vector<agrimot::io::MotRecord>& records) {
   for (std::size_t j = 0; j < frame.detections.size(); ++j) {
     const auto* track = tracker.find(result.detection_track[j]);

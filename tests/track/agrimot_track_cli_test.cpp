@@ -62,11 +62,11 @@ TEST_CASE("agrimot-track writes the world model and the MOT file of a hand-worke
 TEST_CASE("agrimot-track reads stdin and honours --n-init and --preset") {
   ScratchDir dir("agrimot_track_cli");
   write_file(dir / "in.ndjson", three_frames());
-  const auto result = run_command(AGRIMOT_TRACK_EXE,
-                                  "- --preset recommended --n-init 0 --cost innovation < " +
-                                      (dir / "in.ndjson").string() + " > " +
-                                      (dir / "wm.json").string(),
-                                  dir);
+  const auto result =
+      run_command(AGRIMOT_TRACK_EXE,
+                  "- --preset recommended --n-init 0 --cost innovation < " +
+                      (dir / "in.ndjson").string() + " > " + (dir / "wm.json").string(),
+                  dir);
   REQUIRE(result.exit_code == 0);
   const auto wm = nlohmann::json::parse(read_text(dir / "wm.json"));
   // n_init = 0: both objects are confirmed at birth and kept.

@@ -37,7 +37,8 @@ TEST_CASE("gating before the solve: a far false positive cannot displace a true 
   // A-d2 100/0.011 = 9091, B-d2 106.09/0.011 = 9645. On raw costs the solve prefers
   // {A-d2, B-d1} (9096.7 < 9645.2); discarding A-d2 afterwards would leave d1 on B.
   // Gating first forbids d2 entirely, and d1 goes to A.
-  CHECK(0.0025 / kPredictedVar + 106.09 / kPredictedVar > 100 / kPredictedVar + 0.0625 / kPredictedVar);
+  CHECK(0.0025 / kPredictedVar + 106.09 / kPredictedVar >
+        100 / kPredictedVar + 0.0625 / kPredictedVar);
   auto tracker = two_tracks(paper_n0(), 0.0, 0.3);
   const auto result =
       tracker.step({detection_at(0.05, 0, 1, kBirthVar), detection_at(-10, 0, 1, kBirthVar)}, 1.0);

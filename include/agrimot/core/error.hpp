@@ -40,8 +40,7 @@ class ParseError : public Error {
   std::size_t line() const noexcept { return line_; }
 
  private:
-  static std::string format(const std::string& file, std::size_t line,
-                            const std::string& message) {
+  static std::string format(const std::string& file, std::size_t line, const std::string& message) {
     std::string out = file.empty() ? std::string("<input>") : file;
     if (line > 0) out += ":" + std::to_string(line);
     return out + ": " + message;

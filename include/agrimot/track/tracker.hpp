@@ -14,8 +14,8 @@
 #include <Eigen/Cholesky>
 
 #include "agrimot/assign/solve_assignment.hpp"
-#include "agrimot/core/validation.hpp"
 #include "agrimot/core/error.hpp"
+#include "agrimot/core/validation.hpp"
 #include "agrimot/filter/constant_position.hpp"
 #include "agrimot/filter/constant_velocity.hpp"
 #include "agrimot/track/cost_model.hpp"
@@ -245,7 +245,8 @@ class Tracker {
   }
 
   void start_tracks(const std::vector<DetectionType>& detections, FrameResult& result) {
-    const TrackStatus status = config_.n_init == 0 ? TrackStatus::confirmed : TrackStatus::tentative;
+    const TrackStatus status =
+        config_.n_init == 0 ? TrackStatus::confirmed : TrackStatus::tentative;
     for (std::size_t j = 0; j < detections.size(); ++j) {
       if (detection_match_[j] != -1) continue;
       tracks_.emplace_back(next_id_, model_, detections[j], frame_, status);
