@@ -22,11 +22,30 @@ foreach(doc IN LISTS agrimot_doc_files)
     file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/${target}.cpp" "${code}")
     add_executable(${target} "${CMAKE_CURRENT_BINARY_DIR}/${target}.cpp")
     set(libs agrimot::agrimot)
-    if(code MATCHES "agrimot/io/" AND TARGET agrimot::io)
-      list(APPEND libs agrimot::io)
+    set(available TRUE)
+    foreach(component io sim opencv l515 abb)
+      if(code MATCHES "agrimot/${component}/")
+        if(TARGET agrimot::${component})
+          list(APPEND libs agrimot::${component})
+        else()
+          set(available FALSE)
+        endif()
+      endif()
+    endforeach()
+    if(NOT available)
+      message(STATUS "agrimot: ${stem}.md block ${index} needs a component that is off; not built")
+      math(EXPR index "${index} + 1")
+      continue()
     endif()
     target_link_libraries(${target} PRIVATE ${libs} agrimot_warnings)
     add_test(NAME "agrimot_docs_snippets: ${stem}.md block ${index}" COMMAND ${target})
     math(EXPR index "${index} + 1")
   endforeach()
 endforeach()
+
+# The README's quick start is examples/minimal_tracking.cpp, quoted verbatim.
+add_test(NAME "agrimot_docs_snippets: README quotes examples/minimal_tracking.cpp"
+  COMMAND ${CMAKE_COMMAND}
+    -DDOC=${PROJECT_SOURCE_DIR}/README.md
+    -DSOURCE=${PROJECT_SOURCE_DIR}/examples/minimal_tracking.cpp
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_quoted.cmake)
