@@ -1,0 +1,2 @@
+add_executable(agrimot_assign_bench assign_bench.cpp)
+target_link_libraries(agrimot_assign_bench PRIVATE agrimot::agrimot benchmark::benchmark agrimot_warnings)

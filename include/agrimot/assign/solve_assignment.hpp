@@ -1,0 +1,175 @@
+#pragma once
+/// \file
+/// Exact minimum-cost rectangular assignment with forbidden pairs, from a dense or a sparse cost
+/// matrix.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "agrimot/assign/assignment.hpp"
+#include "agrimot/assign/detail/components.hpp"
+#include "agrimot/assign/detail/cost_check.hpp"
+#include "agrimot/assign/detail/subproblem_solver.hpp"
+#include "agrimot/assign/sparse_cost.hpp"
+#include "agrimot/core/error.hpp"
+
+namespace agrimot {
+namespace detail {
+
+/// A matrix extent as int, the index type of Assignment.
+inline int checked_extent(Eigen::Index n) {
+  if (n > std::numeric_limits<int>::max()) {
+    throw InvalidArgument("solve_assignment: " + std::to_string(n) + " rows or columns exceed int");
+  }
+  return static_cast<int>(n);
+}
+
+/// Components of the allowed pairs of the row-major rows x cols matrix `c` (the caller's matrix
+/// transposed when `transposed`), checking every entry on the way.
+inline void join_allowed_pairs(const double* c, int rows, int cols, bool transposed,
+                               BipartiteComponents& components) {
+  components.reset(rows, cols);
+  for (int i = 0; i < rows; ++i) {
+    const double* row = c + static_cast<std::size_t>(i) * static_cast<std::size_t>(cols);
+    for (int j = 0; j < cols; ++j) {
+      if (std::abs(row[j]) <= max_abs_cost) {
+        components.join(i, j);
+      } else if (row[j] != std::numeric_limits<double>::infinity()) {
+        throw_invalid_cost(row[j], transposed ? j : i, transposed ? i : j);
+      }
+    }
+  }
+  components.group();
+}
+
+/// Solves the row-major rows x cols matrix `c` (rows <= cols; the caller's matrix transposed when
+/// `transposed`). Without forbidden pairs it is one sub-problem; with them, each connected
+/// component of the allowed pairs is one, so gated scenes cost far less than dense ones.
+inline Assignment solve_oriented_dense(const double* c, int rows, int cols, bool transposed) {
+  SubproblemSolver solver(rows, cols);
+  if (all_ordinary(c, static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols))) {
+    solver.solve_oriented(c, {nullptr, rows}, {nullptr, cols}, false);
+    return solver.finish(transposed);
+  }
+  BipartiteComponents components;
+  join_allowed_pairs(c, rows, cols, transposed, components);
+  for (int k = 0; k < components.count(); ++k) {
+    const IndexSpan sub_rows = components.rows(k);
+    const IndexSpan sub_cols = components.cols(k);
+    solver.solve(sub_rows, sub_cols, [&](const SubMatrix& sub) {
+      for (int a = 0; a < sub_rows.size(); ++a) {
+        const double* row =
+            c + static_cast<std::size_t>(sub_rows[a]) * static_cast<std::size_t>(cols);
+        for (int b = 0; b < sub_cols.size(); ++b) sub(a, b) = row[sub_cols[b]];
+      }
+    });
+  }
+  return solver.finish(transposed);
+}
+
+/// Components of the allowed entries of `cost`, checking every entry; `allowed` receives the
+/// positions of the entries that are not forbidden.
+inline void join_allowed_entries(const SparseCost& cost, BipartiteComponents& components,
+                                 std::vector<int>& allowed) {
+  if (cost.rows < 0 || cost.cols < 0) {
+    throw InvalidArgument("solve_assignment: SparseCost has a negative size");
+  }
+  components.reset(cost.rows, cost.cols);
+  allowed.clear();
+  allowed.reserve(cost.entries.size());
+  for (std::size_t t = 0; t < cost.entries.size(); ++t) {
+    const SparseCost::Entry& e = cost.entries[t];
+    if (e.row < 0 || e.row >= cost.rows || e.col < 0 || e.col >= cost.cols) {
+      throw InvalidArgument("solve_assignment: SparseCost entry (" + std::to_string(e.row) + ", " +
+                            std::to_string(e.col) + ") is outside the " +
+                            std::to_string(cost.rows) + " x " + std::to_string(cost.cols) +
+                            " matrix");
+    }
+    if (is_forbidden(e.cost, e.row, e.col)) continue;
+    components.join(e.row, e.col);
+    allowed.push_back(static_cast<int>(t));
+  }
+  components.group();
+}
+
+}  // namespace detail
+
+/// Minimum-cost assignment of the rows of `cost` to its columns, any shape (0 x k and k x 0
+/// too); +inf marks a forbidden pair. When forbidden pairs rule out assigning every row (or every
+/// column, whichever is fewer), the answer is a maximum-cardinality assignment of minimum cost
+/// among those. Scalar may be float or double; the solve runs in double. Throws InvalidArgument
+/// for NaN, -inf or |cost| > 1e300.
+template <class D>
+Assignment solve_assignment(const Eigen::MatrixBase<D>& cost) {
+  static_assert(std::is_floating_point<typename D::Scalar>::value,
+                "solve_assignment: the cost matrix must hold float or double");
+  const int rows = detail::checked_extent(cost.rows());
+  const int cols = detail::checked_extent(cost.cols());
+  if constexpr (std::is_same<typename D::Scalar, double>::value &&
+                (static_cast<int>(D::Flags) & Eigen::DirectAccessBit) != 0) {
+    // Contiguous doubles stored row-major with no more rows than columns (column-major storage
+    // is the row-major storage of the transpose) are solved in place, without a copy.
+    const D& m = cost.derived();
+    if (m.innerStride() == 1 && m.outerStride() == m.innerSize() &&
+        m.outerSize() <= m.innerSize()) {
+      return detail::solve_oriented_dense(m.data(), static_cast<int>(m.outerSize()),
+                                          static_cast<int>(m.innerSize()), !D::IsRowMajor);
+    }
+  }
+  const bool transposed = rows > cols;
+  // The solver's layout: row-major doubles with no more rows than columns.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c;
+  if (transposed) {
+    c = cost.transpose().template cast<double>();
+  } else {
+    c = cost.template cast<double>();
+  }
+  return detail::solve_oriented_dense(c.data(), static_cast<int>(c.rows()),
+                                      static_cast<int>(c.cols()), transposed);
+}
+
+/// The same assignment for a matrix given by its allowed pairs. Work and memory grow with the
+/// entries and with the size of each connected component's dense sub-matrix, never with
+/// rows x cols. Throws InvalidArgument for negative sizes, indices out of range, a pair listed
+/// twice, and entries that solve_assignment(dense) rejects.
+inline Assignment solve_assignment(const SparseCost& cost) {
+  detail::BipartiteComponents components;
+  std::vector<int> allowed;
+  detail::join_allowed_entries(cost, components, allowed);
+  // Allowed entries grouped by component (counting sort): component k owns
+  // by_component[first[k] .. first[k + 1]).
+  const auto component_of = [&](int t) { return components.component_of_row(cost.entries[t].row); };
+  std::vector<int> first(static_cast<std::size_t>(components.count()) + 1, 0);
+  for (const int t : allowed) ++first[component_of(t) + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<int> by_component(allowed.size());
+  std::vector<int> next(first.begin(), first.end() - 1);
+  for (const int t : allowed) by_component[next[component_of(t)]++] = t;
+
+  detail::SubproblemSolver solver(cost.rows, cost.cols);
+  for (int k = 0; k < components.count(); ++k) {
+    solver.solve(components.rows(k), components.cols(k), [&](const detail::SubMatrix& sub) {
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      sub.fill(inf);
+      for (int s = first[k]; s < first[k + 1]; ++s) {
+        const SparseCost::Entry& e = cost.entries[by_component[s]];
+        double& cell = sub(components.local_row(e.row), components.local_col(e.col));
+        if (cell < inf) {
+          throw InvalidArgument("solve_assignment: SparseCost lists pair (" +
+                                std::to_string(e.row) + ", " + std::to_string(e.col) + ") twice");
+        }
+        cell = e.cost;
+      }
+    });
+  }
+  return solver.finish(false);
+}
+
+}  // namespace agrimot
