@@ -1,0 +1,79 @@
+#pragma once
+/// \file
+/// Kalman filter predict and update for any motion model policy (filter/constant_position.hpp,
+/// filter/constant_velocity.hpp): a type with ScalarType, state_dim, measurement_dim, F(dt), Q(dt)
+/// and H(). The state is a Gaussian (x = mean, P = cov); a measurement z carries R as its cov.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "agrimot/core/error.hpp"
+#include "agrimot/core/gaussian.hpp"
+#include "agrimot/core/symmetrize.hpp"
+#include "agrimot/core/validation.hpp"
+
+namespace agrimot {
+
+/// Propagates the state over dt: x = F x, P = F P Fᵀ + Q, P made exactly symmetric. Throws
+/// InvalidArgument for a non-finite entry in x, or (from the model) a negative or non-finite dt or
+/// noise parameter.
+template <class Model>
+void predict(const Model& m, Gaussian<typename Model::ScalarType, Model::state_dim>& x,
+             typename Model::ScalarType dt) {
+  require_finite(x.mean, "predict: state mean");
+  require_finite(x.cov, "predict: state covariance");
+  const typename Model::StateMatrix F = m.F(dt);
+  x.mean = F * x.mean;
+  x.cov = F * x.cov * F.transpose() + m.Q(dt);
+  symmetrize(x.cov);
+}
+
+/// The measurement the state predicts, without measurement noise: (H x, H P Hᵀ), the covariance
+/// made exactly symmetric. Add R for the innovation covariance S. Throws InvalidArgument for a
+/// non-finite entry in x.
+template <class Model>
+Gaussian<typename Model::ScalarType, Model::measurement_dim> predict_measurement(
+    const Model& m, const Gaussian<typename Model::ScalarType, Model::state_dim>& x) {
+  require_finite(x.mean, "predict_measurement: state mean");
+  require_finite(x.cov, "predict_measurement: state covariance");
+  const typename Model::MeasurementMatrix H = m.H();
+  Gaussian<typename Model::ScalarType, Model::measurement_dim> z;
+  z.mean = H * x.mean;
+  z.cov = H * x.cov * H.transpose();
+  symmetrize(z.cov);
+  return z;
+}
+
+/// Corrects the state with a measurement z (mean z, covariance R): S = H P Hᵀ + R,
+/// K = P Hᵀ S⁻¹ (from a Cholesky solve, no explicit inverse), x = x + K (z − H x), and P in the
+/// Joseph form (I − K H) P (I − K H)ᵀ + K R Kᵀ, which stays symmetric positive definite under
+/// rounding where the short form (I − K H) P does not; P is then made exactly symmetric.
+/// Preconditions: P and R symmetric (validate() checks detections). Throws InvalidArgument for a
+/// non-finite entry in x or z, NumericalError when S is not positive definite.
+template <class Model>
+void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_dim>& x,
+            const Gaussian<typename Model::ScalarType, Model::measurement_dim>& z) {
+  using Scalar = typename Model::ScalarType;
+  constexpr int n = Model::state_dim;
+  constexpr int k = Model::measurement_dim;
+  require_finite(x.mean, "update: state mean");
+  require_finite(x.cov, "update: state covariance");
+  require_finite(z.mean, "update: measurement mean");
+  require_finite(z.cov, "update: measurement covariance");
+  const typename Model::MeasurementMatrix H = m.H();
+  const Eigen::Matrix<Scalar, k, k>& R = z.cov;
+  const Eigen::Matrix<Scalar, k, k> S = H * x.cov * H.transpose() + R;
+  const Eigen::LLT<Eigen::Matrix<Scalar, k, k>> llt(S);
+  if (llt.info() != Eigen::Success || !llt.matrixLLT().diagonal().allFinite()) {
+    throw NumericalError(
+        "update: the innovation covariance S = H P H^T + R is not positive definite");
+  }
+  // K = P Hᵀ S⁻¹, so Kᵀ = S⁻¹ H Pᵀ (S is symmetric).
+  const Eigen::Matrix<Scalar, n, k> K = llt.solve(H * x.cov.transpose()).transpose();
+  x.mean += K * (z.mean - H * x.mean);
+  const Eigen::Matrix<Scalar, n, n> I_KH = Eigen::Matrix<Scalar, n, n>::Identity() - K * H;
+  x.cov = I_KH * x.cov * I_KH.transpose() + K * R * K.transpose();
+  symmetrize(x.cov);
+}
+
+}  // namespace agrimot
