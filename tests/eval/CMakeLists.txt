@@ -8,7 +8,9 @@ set(eval_sources
   frame_boxes_test.cpp
   height_steps_test.cpp
   hota_test.cpp
-  identity_test.cpp)
+  identity_test.cpp
+  matching_ties_test.cpp
+  scipy_compatible_lsap_test.cpp)
 set(eval_libs "")
 if(TARGET agrimot::io)
   list(APPEND eval_sources mot_real_test.cpp mot_txt_test.cpp)

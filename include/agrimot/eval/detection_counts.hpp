@@ -8,8 +8,8 @@
 #include <limits>
 #include <vector>
 
-#include "agrimot/assign/solve_assignment.hpp"
 #include "agrimot/core/box.hpp"
+#include "agrimot/eval/detail/scipy_compatible_lsap.hpp"
 
 namespace agrimot {
 
@@ -38,8 +38,8 @@ struct DetectionCounts {
 
 /// Matches one frame's detections to its ground-truth boxes one to one, at IoU >= threshold
 /// (with TrackEval's ε tolerance), so that the summed IoU of the matches is largest: the
-/// detection part of CLEAR-MOT's matching. Each match is a TP, every other detection a FP,
-/// every other ground-truth box a FN.
+/// detection part of CLEAR-MOT's matching, ties resolved as SciPy resolves them. Each match is a
+/// TP, every other detection a FP, every other ground-truth box a FN.
 inline DetectionCounts match_detections(const std::vector<Boxd>& gt,
                                         const std::vector<Boxd>& detections,
                                         double threshold = 0.5) {
@@ -55,9 +55,10 @@ inline DetectionCounts match_detections(const std::vector<Boxd>& gt,
   }
   std::int64_t tp = 0;
   if (cost.size() > 0) {
-    const Assignment a = solve_assignment(cost);
+    detail::ScipyCompatibleLsap lsap;
+    lsap.solve(cost);
     for (Eigen::Index i = 0; i < cost.rows(); ++i) {
-      const int j = a.row_to_col[static_cast<std::size_t>(i)];
+      const int j = lsap.row_to_col()[static_cast<std::size_t>(i)];
       if (j >= 0 && cost(i, j) < 0) ++tp;
     }
   }

@@ -101,6 +101,32 @@ struct HotaAlignment {
   std::vector<double> score;  // global alignment score of each id pair
 };
 
+/// The row and column sums of one frame's similarity matrix (overlaps [first, last), ng x nk,
+/// zero elsewhere), rounded as NumPy's similarity.sum(1) and .sum(0) round them, so that the
+/// alignment scores, and with them the ties of the matching, are TrackEval's to the last bit. A
+/// row is contiguous: NumPy sums it pairwise over all nk entries, the zeros in their places. A
+/// column is summed down the rows one by one, unless nk = 1 makes it contiguous too. `row` is
+/// scratch space for nk values.
+inline void similarity_sums(const BoxOverlap* first, const BoxOverlap* last, std::size_t ng,
+                            std::size_t nk, std::vector<double>& row_sum,
+                            std::vector<double>& col_sum, std::vector<double>& row) {
+  std::fill(row_sum.begin(), row_sum.begin() + static_cast<std::ptrdiff_t>(ng), 0.0);
+  std::fill(col_sum.begin(), col_sum.begin() + static_cast<std::ptrdiff_t>(nk), 0.0);
+  for (const BoxOverlap* o = first; o != last;) {  // overlaps come row by row
+    const int i = o->gt;
+    std::fill(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(nk), 0.0);
+    for (; o != last && o->gt == i; ++o) row[static_cast<std::size_t>(o->tracker)] = o->iou;
+    row_sum[static_cast<std::size_t>(i)] = pairwise_sum(row.data(), nk);
+  }
+  if (nk == 1) {
+    col_sum[0] = pairwise_sum(row_sum.data(), ng);  // the rows' sums are the column's entries
+    return;
+  }
+  for (const BoxOverlap* o = first; o != last; ++o) {
+    col_sum[static_cast<std::size_t>(o->tracker)] += o->iou;
+  }
+}
+
 inline HotaAlignment hota_alignment(const MotSequence& seq, FrameRange range) {
   const FrameBoxes& gt = seq.gt();
   const FrameBoxes& tr = seq.tracker();
@@ -108,6 +134,7 @@ inline HotaAlignment hota_alignment(const MotSequence& seq, FrameRange range) {
                     std::vector<double>(static_cast<std::size_t>(tr.num_ids()), 0.0),
                     std::vector<double>(static_cast<std::size_t>(seq.num_pairs()), 0.0)};
   std::vector<double> row_sum(seq.max_gt_per_frame()), col_sum(seq.max_tracker_per_frame());
+  std::vector<double> row(seq.max_tracker_per_frame());
   for (std::size_t t = range.begin; t < range.end; ++t) {
     for (std::size_t k = gt.offset(t); k < gt.offset(t) + gt.count(t); ++k) {
       out.gt_count[static_cast<std::size_t>(gt.ids()[k])] += 1;
@@ -118,12 +145,7 @@ inline HotaAlignment hota_alignment(const MotSequence& seq, FrameRange range) {
     const BoxOverlap* first = seq.overlaps().data() + seq.overlap_offset(t);
     const BoxOverlap* last = first + seq.overlap_count(t);
     if (first == last) continue;
-    std::fill(row_sum.begin(), row_sum.begin() + static_cast<std::ptrdiff_t>(gt.count(t)), 0.0);
-    std::fill(col_sum.begin(), col_sum.begin() + static_cast<std::ptrdiff_t>(tr.count(t)), 0.0);
-    for (const BoxOverlap* o = first; o != last; ++o) {
-      row_sum[static_cast<std::size_t>(o->gt)] += o->iou;
-      col_sum[static_cast<std::size_t>(o->tracker)] += o->iou;
-    }
+    similarity_sums(first, last, gt.count(t), tr.count(t), row_sum, col_sum, row);
     for (const BoxOverlap* o = first; o != last; ++o) {
       const double den = col_sum[static_cast<std::size_t>(o->tracker)] +
                          row_sum[static_cast<std::size_t>(o->gt)] - o->iou;

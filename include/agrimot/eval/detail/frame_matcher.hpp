@@ -6,16 +6,16 @@
 #include <cstddef>
 #include <vector>
 
-#include "agrimot/assign/solve_assignment.hpp"
+#include "agrimot/eval/detail/scipy_compatible_lsap.hpp"
 
 namespace agrimot {
 namespace detail {
 
 /// Matches one frame's ground-truth boxes (rows) to tracker boxes (columns) so that the summed
-/// score is largest, as TrackEval's linear_sum_assignment(-score) does: every pair may be matched,
-/// zero-score pairs included, and the caller decides which matched pairs count. Each scored entry
-/// carries the index of its BoxOverlap; unscored entries have score 0 and no overlap. Buffers are
-/// kept from frame to frame.
+/// score is largest, exactly as TrackEval's linear_sum_assignment(-score) does, ties included:
+/// every pair may be matched, zero-score pairs included, and the caller decides which matched
+/// pairs count. Each scored entry carries the index of its BoxOverlap; unscored entries have score
+/// 0 and no overlap. Buffers are kept from frame to frame.
 class FrameMatcher {
  public:
   /// Sizes the buffers for frames of up to rows x cols boxes.
@@ -25,11 +25,11 @@ class FrameMatcher {
     matched_.reserve(rows);
   }
 
-  /// Starts a frame of rows x cols boxes, every score 0.
+  /// Starts a frame of rows x cols boxes, every score 0 (cost -0.0, TrackEval's -score).
   void reset(std::size_t rows, std::size_t cols) {
     rows_ = static_cast<Eigen::Index>(rows);
     cols_ = static_cast<Eigen::Index>(cols);
-    cost_.topLeftCorner(rows_, cols_).setZero();
+    cost_.topLeftCorner(rows_, cols_).setConstant(-0.0);
     overlap_.topLeftCorner(rows_, cols_).setConstant(-1);
   }
 
@@ -42,10 +42,10 @@ class FrameMatcher {
   /// Solves the frame. Afterwards matched_overlap(row) is the overlap that row was matched
   /// through, or -1 when it was left unmatched or matched to a column it does not overlap.
   void solve() {
-    const Assignment a = solve_assignment(cost_.topLeftCorner(rows_, cols_));
+    lsap_.solve(cost_.topLeftCorner(rows_, cols_));
     matched_.assign(static_cast<std::size_t>(rows_), -1);
     for (Eigen::Index i = 0; i < rows_; ++i) {
-      const int j = a.row_to_col[static_cast<std::size_t>(i)];
+      const int j = lsap_.row_to_col()[static_cast<std::size_t>(i)];
       if (j >= 0) matched_[static_cast<std::size_t>(i)] = overlap_(i, j);
     }
   }
@@ -62,6 +62,7 @@ class FrameMatcher {
   Eigen::MatrixXd cost_;  // negated scores
   Eigen::Matrix<Eigen::Index, Eigen::Dynamic, Eigen::Dynamic> overlap_;
   std::vector<Eigen::Index> matched_;
+  ScipyCompatibleLsap lsap_;
   Eigen::Index rows_ = 0;
   Eigen::Index cols_ = 0;
 };
