@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The whole core of agrimot (Eigen only): math, filters, assignment, tracking, perception.
+/// The whole core of agrimot (Eigen only): math, filters, assignment, tracking, perception and
+/// evaluation.
 /// File formats are in <agrimot/io/...> (target agrimot::io), the synthetic greenhouse in
 /// <agrimot/sim/...> (agrimot::sim), adapters in <agrimot/opencv|l515|abb/...>.
 
@@ -24,3 +25,18 @@
 #include "agrimot/track/track.hpp"
 #include "agrimot/track/tracker.hpp"
 #include "agrimot/track/tracker_config.hpp"
+
+#include "agrimot/perception/coco_rle.hpp"
+#include "agrimot/perception/detection2d.hpp"
+#include "agrimot/perception/lift.hpp"
+#include "agrimot/perception/mask.hpp"
+#include "agrimot/perception/point_cloud.hpp"
+#include "agrimot/perception/roi.hpp"
+#include "agrimot/perception/sensor_model.hpp"
+#include "agrimot/perception/sphere_fit.hpp"
+
+#include "agrimot/eval/camera_counts.hpp"
+#include "agrimot/eval/counting.hpp"
+#include "agrimot/eval/detection_counts.hpp"
+#include "agrimot/eval/height_steps.hpp"
+#include "agrimot/eval/mot_metrics.hpp"

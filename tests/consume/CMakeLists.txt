@@ -34,4 +34,20 @@ add_test(NAME consume.missing_component
           -B "${CMAKE_CURRENT_BINARY_DIR}/missing_component" "-DCMAKE_PREFIX_PATH=${consume_prefix}")
 set_tests_properties(consume.missing_component PROPERTIES
   FIXTURES_REQUIRED agrimot_installed
-  PASS_REGULAR_EXPRESSION "agrimot component 'nonexistent' is not installed here")
+  PASS_REGULAR_EXPRESSION "agrimot has no component 'nonexistent' \\(components: io sim opencv l515 abb\\)")
+
+# Configuring agrimot itself without a dependency it needs names the Debian package to install.
+# agrimot_configure_failure_test(<name> <expected message> <-D options...>)
+function(agrimot_configure_failure_test name expected)
+  add_test(NAME configure.${name}
+    COMMAND ${CMAKE_COMMAND} -S "${PROJECT_SOURCE_DIR}" -B "${CMAKE_CURRENT_BINARY_DIR}/${name}"
+            -DAGRIMOT_BUILD_TESTS=OFF -DAGRIMOT_BUILD_EXAMPLES=OFF ${ARGN})
+  set_tests_properties(configure.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+
+agrimot_configure_failure_test(without_eigen "apt-get install libeigen3-dev"
+  -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
+agrimot_configure_failure_test(opencv_on_without_opencv "apt-get install libopencv-dev"
+  -DAGRIMOT_WITH_OPENCV=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON)
+agrimot_configure_failure_test(io_on_without_nlohmann "apt-get install nlohmann-json3-dev"
+  -DAGRIMOT_WITH_IO=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON)
