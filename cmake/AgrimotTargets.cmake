@@ -3,7 +3,8 @@
 
 include(GNUInstallDirs)
 
-# agrimot_interface_target(<target> <export-name> <include-root>)
+# agrimot_interface_target(<target> <export-name> <include-root>): an INTERFACE target reached as
+# agrimot::<export-name>, its headers under <include-root> in the build tree and include/ installed.
 function(agrimot_interface_target target export_name include_root)
   add_library(${target} INTERFACE)
   add_library(agrimot::${export_name} ALIAS ${target})
