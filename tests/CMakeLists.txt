@@ -7,6 +7,7 @@ include(Catch)
 add_library(agrimot_catch_main OBJECT catch_main.cpp)
 target_link_libraries(agrimot_catch_main PUBLIC Catch2::Catch2)
 
+option(AGRIMOT_PRECOMPILE_HEADERS "Precompile Catch2 and Eigen for the tests (off for clang-tidy)" ON)
 set(AGRIMOT_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>])
@@ -17,7 +18,9 @@ function(agrimot_add_test name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 agrimot::agrimot ${arg_LIBS} agrimot_warnings)
   target_compile_definitions(${name} PRIVATE AGRIMOT_TEST_DATA_DIR="${AGRIMOT_TEST_DATA_DIR}")
   # Catch2 and Eigen dominate compile time; parse them once per test executable.
-  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+  if(AGRIMOT_PRECOMPILE_HEADERS)
+    target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 

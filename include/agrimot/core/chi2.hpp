@@ -32,9 +32,12 @@ inline double log_gamma_star(double a) {
 inline double log_gamma_half(int n) {
   const double a = 0.5 * n;
   if (a < 10) {
+    // Γ(a) = Γ(a₀) · ∏ (a₀ + k) for k = 0 … steps − 1, with a₀ = 1/2 or 1 and a = a₀ + steps.
     const bool odd = n % 2 != 0;
+    const double a0 = odd ? 0.5 : 1.0;
+    const int steps = odd ? (n - 1) / 2 : n / 2 - 1;
     double gamma = odd ? std::sqrt(pi) : 1.0;
-    for (double t = odd ? 0.5 : 1.0; t < a; t += 1) gamma *= t;
+    for (int k = 0; k < steps; ++k) gamma *= a0 + k;
     return std::log(gamma);
   }
   return 0.5 * std::log(2 * pi / a) + a * (std::log(a) - 1) + log_gamma_star(a);
