@@ -132,6 +132,7 @@ inline std::vector<HeightStepRow> height_step_report(const std::vector<PlantFram
     }
   }
   std::vector<HeightStepRow> rows;
+  rows.reserve(steps.size());
   for (const auto& [step, m] : steps) {
     rows.push_back({step, m.plants, m.precision.value(), m.recall.value(), m.rd.value(),
                     m.nsf.value(), m.mape.value(), m.mpe.value(), m.hota.value(), m.det_a.value(),

@@ -29,8 +29,9 @@ using AlphaArray = std::array<T, hota_alpha_count>;
 /// TrackEval's np.arange(0.05, 0.99, 0.05) (so α[11] is 0.6000000000000001, not 0.6).
 inline AlphaArray<double> hota_alphas() {
   AlphaArray<double> alpha{};
-  for (std::size_t i = 0; i < hota_alpha_count; ++i)
+  for (std::size_t i = 0; i < hota_alpha_count; ++i) {
     alpha[i] = 0.05 + static_cast<double>(i) * 0.05;
+  }
   return alpha;
 }
 

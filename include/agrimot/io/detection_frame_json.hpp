@@ -47,8 +47,9 @@ inline void numbers(const nlohmann::json& value, std::size_t n, const std::strin
                     double* out) {
   require(value.is_array() && value.size() == n, path,
           "must be an array of " + std::to_string(n) + " numbers");
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
     out[i] = number(value[i], path + "[" + std::to_string(i) + "]");
+  }
 }
 
 inline Detection3d detection_from_json(const nlohmann::json& j, const std::string& path) {

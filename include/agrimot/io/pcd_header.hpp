@@ -127,8 +127,9 @@ inline ParsedPcdHeader parse_pcd_header(std::istream& in, const std::string& nam
     const std::vector<std::string_view> values(words.begin() + 1, words.end());
     const auto fail = [&](const std::string& what) { throw ParseError(name, line, what); };
     const auto once = [&](std::size_t& seen) {
-      if (seen != 0)
+      if (seen != 0) {
         fail("second " + key + " line (the first is line " + std::to_string(seen) + ")");
+      }
       seen = line;
     };
     const auto integer = [&](std::string_view word, long long low, long long high) {
@@ -140,8 +141,9 @@ inline ParsedPcdHeader parse_pcd_header(std::istream& in, const std::string& nam
       return *v;
     };
     const auto one_value = [&]() {
-      if (values.size() != 1)
+      if (values.size() != 1) {
         fail(key + " takes one value, found " + std::to_string(values.size()));
+      }
       return values[0];
     };
     constexpr long long kMaxInt = std::numeric_limits<int>::max();

@@ -56,8 +56,9 @@ inline Mask mask_from_coco_rle_counts(int height, int width,
     }
     const auto end = at + static_cast<std::size_t>(run);
     if (i % 2 == 1) {
-      for (std::size_t k = at; k < end; ++k)
+      for (std::size_t k = at; k < end; ++k) {
         pixels[(k % h) * static_cast<std::size_t>(width) + k / h] = 1;
+      }
     }
     at = end;
   }

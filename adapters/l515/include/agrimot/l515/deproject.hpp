@@ -113,9 +113,10 @@ inline PointCloud<float> deproject_depth(const Intrinsics& in, const std::uint16
       if (d[col] == 0) continue;  // the cloud starts NaN
       const double z = d[col] * in.depth_scale;
       const Eigen::Vector2d ray = detail::pixel_ray(in, col, row);
-      out[3 * col] = static_cast<float>(z * ray.x());
-      out[3 * col + 1] = static_cast<float>(z * ray.y());
-      out[3 * col + 2] = static_cast<float>(z);
+      float* p = out + 3 * static_cast<std::ptrdiff_t>(col);
+      p[0] = static_cast<float>(z * ray.x());
+      p[1] = static_cast<float>(z * ray.y());
+      p[2] = static_cast<float>(z);
     }
   }
   return cloud;
