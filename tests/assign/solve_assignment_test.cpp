@@ -191,6 +191,27 @@ TEST_CASE("NaN, -inf and overflowing costs are rejected", "[assign]") {
   CHECK_THROWS_AS(solve_assignment(f), InvalidArgument);
 }
 
+TEST_CASE("a bad cost among forbidden pairs is found wherever it lies in a row", "[assign]") {
+  // Rows of 40 columns: two whole blocks of 16 and a tail of 8, so a bad entry can sit inside a
+  // block of +inf, at its edge or in the tail.
+  for (const int col : {0, 15, 16, 20, 31, 32, 39}) {
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), -inf, 2e300}) {
+      Eigen::MatrixXd c = Eigen::MatrixXd::Constant(3, 40, inf);
+      c(0, 5) = 1.0;
+      c(2, 33) = 2.0;
+      c(1, col) = bad;
+      CHECK_THROWS_WITH(solve_assignment(c), Contains("cost(1, " + std::to_string(col) + ")"));
+    }
+  }
+  Eigen::MatrixXd c = Eigen::MatrixXd::Constant(3, 40, inf);
+  c(0, 17) = 1.0;
+  c(1, 39) = 2.0;
+  c(2, 3) = 3.0;
+  const Assignment a = solve_assignment(c);
+  CHECK(a.row_to_col == std::vector<int>{17, 39, 3});
+  CHECK(a.total_cost == 6.0);
+}
+
 TEST_CASE("sparse entry point: unlisted pairs are forbidden", "[assign]") {
   // 100,000 tracks against 3 detections; only four pairs are gated in.
   SparseCost c;

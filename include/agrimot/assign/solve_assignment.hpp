@@ -36,13 +36,20 @@ inline int checked_extent(Eigen::Index n) {
 inline void join_allowed_pairs(const double* c, int rows, int cols, bool transposed,
                                BipartiteComponents& components) {
   components.reset(rows, cols);
+  constexpr int block = 16;
   for (int i = 0; i < rows; ++i) {
     const double* row = c + static_cast<std::size_t>(i) * static_cast<std::size_t>(cols);
-    for (int j = 0; j < cols; ++j) {
-      if (std::abs(row[j]) <= max_abs_cost) {
-        components.join(i, j);
-      } else if (row[j] != std::numeric_limits<double>::infinity()) {
-        throw_invalid_cost(row[j], transposed ? j : i, transposed ? i : j);
+    for (int j0 = 0; j0 < cols; j0 += block) {
+      const int j1 = std::min(j0 + block, cols);
+      // A gated matrix is mostly +inf: a whole block of it is passed over by a test the compiler
+      // vectorises, and only a block holding something else is looked at entry by entry.
+      if (j1 - j0 == block && all_forbidden(row + j0, block)) continue;
+      for (int j = j0; j < j1; ++j) {
+        if (std::abs(row[j]) <= max_abs_cost) {
+          components.join(i, j);
+        } else if (row[j] != std::numeric_limits<double>::infinity()) {
+          throw_invalid_cost(row[j], transposed ? j : i, transposed ? i : j);
+        }
       }
     }
   }

@@ -10,6 +10,7 @@
 #include "agrimot/core/box.hpp"
 #include "agrimot/core/gaussian.hpp"
 #include "agrimot/filter/kalman.hpp"
+#include "agrimot/track/detail/deferred_prediction.hpp"
 #include "agrimot/track/detection.hpp"
 
 namespace agrimot {
@@ -21,8 +22,15 @@ using TrackId = std::uint64_t;
 /// consecutive frames after its birth; only confirmed tracks belong to the reported world model.
 enum class TrackStatus : std::uint8_t { tentative, confirmed };
 
+template <class Scalar, class Model>
+class Tracker;
+
 /// A tracked object. The motion model's state must hold the 3D position in its first three
 /// components (true of ConstantPosition and ConstantVelocity).
+///
+/// The lifecycle counters are kept as frame numbers (birth, last association, and `now`, the frame
+/// the state has been predicted to), so a track that nobody looks at needs no work per frame; the
+/// tracker brings a track up to date before it hands it out.
 template <class Scalar, class Model>
 class Track {
  public:
@@ -32,12 +40,14 @@ class Track {
   Track(TrackId id, const Model& model, const Detection<Scalar>& detection, std::int64_t frame,
         TrackStatus status)
       : id_(id),
-        status_(status),
         x_(model.initial_state(detection.position)),
-        label_(detection.label),
         box_(detection.box),
         score_(detection.score),
-        last_frame_(frame) {}
+        birth_frame_(frame),
+        last_frame_(frame),
+        now_(frame),
+        label_(detection.label),
+        status_(status) {}
 
   TrackId id() const noexcept { return id_; }
   TrackStatus status() const noexcept { return status_; }
@@ -58,36 +68,41 @@ class Track {
   /// Frames with an associated detection, birth included.
   int hits() const noexcept { return hits_; }
   /// Associations in an unbroken run ending at the last frame seen.
-  int consecutive_hits() const noexcept { return consecutive_hits_; }
+  int consecutive_hits() const noexcept { return last_frame_ == now_ ? run_ : 0; }
   /// Frames missed since the last association.
-  int misses() const noexcept { return misses_; }
+  int misses() const noexcept { return static_cast<int>(now_ - last_frame_); }
   /// Frames since birth (0 on the frame of birth).
-  int age() const noexcept { return age_; }
+  int age() const noexcept { return static_cast<int>(now_ - birth_frame_); }
   /// The tracker's frame counter at the last association.
   std::int64_t last_frame() const noexcept { return last_frame_; }
 
-  /// Moves the state one step forward in time.
+ private:
+  friend class Tracker<Scalar, Model>;
+
+  /// Moves the state one frame forward in time.
   void predict(const Model& model, Scalar dt) {
     agrimot::predict(model, x_, dt);
-    ++age_;
+    ++now_;
   }
 
-  /// Fuses an associated detection and takes over its class, box and score.
+  /// Moves the state forward to `frame` in one go (models with DeferredPrediction only): the same
+  /// numbers as one predict() per frame.
+  void catch_up(const Model& model, std::int64_t frame) noexcept {
+    if (frame <= now_) return;
+    detail::DeferredPrediction<Model>::apply(model, x_, frame - now_);
+    now_ = frame;
+  }
+
+  /// Fuses an associated detection (the state predicted to `frame`) and takes over its class, box
+  /// and score.
   void associate(const Model& model, const Detection<Scalar>& detection, std::int64_t frame) {
     agrimot::update(model, x_, detection.position);
     label_ = detection.label;
     box_ = detection.box;
     score_ = detection.score;
     ++hits_;
-    ++consecutive_hits_;
-    misses_ = 0;
+    run_ = last_frame_ == frame - 1 ? run_ + 1 : 1;
     last_frame_ = frame;
-  }
-
-  /// Records a frame without an associated detection.
-  void miss() noexcept {
-    consecutive_hits_ = 0;
-    ++misses_;
   }
 
   void confirm() noexcept { status_ = TrackStatus::confirmed; }
@@ -105,18 +120,17 @@ class Track {
     x_.cov.template topLeftCorner<3, 3>() = Scalar(0.5) * (floored + floored.transpose());
   }
 
- private:
   TrackId id_;
-  TrackStatus status_;
   State x_;
-  int label_;
   Box<Scalar> box_;
   Scalar score_;
-  int hits_ = 1;
-  int consecutive_hits_ = 1;
-  int misses_ = 0;
-  int age_ = 0;
+  std::int64_t birth_frame_;
   std::int64_t last_frame_;
+  std::int64_t now_;
+  int label_;
+  int hits_ = 1;
+  int run_ = 1;  ///< length of the run of associations ending at last_frame_
+  TrackStatus status_;
 };
 
 }  // namespace agrimot

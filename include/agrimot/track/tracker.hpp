@@ -13,12 +13,15 @@
 
 #include <Eigen/Cholesky>
 
-#include "agrimot/assign/solve_assignment.hpp"
 #include "agrimot/core/error.hpp"
 #include "agrimot/core/validation.hpp"
 #include "agrimot/filter/constant_position.hpp"
 #include "agrimot/filter/constant_velocity.hpp"
 #include "agrimot/track/cost_model.hpp"
+#include "agrimot/track/detail/deferred_prediction.hpp"
+#include "agrimot/track/detail/gated_assignment.hpp"
+#include "agrimot/track/detail/room.hpp"
+#include "agrimot/track/detail/spatial_index.hpp"
 #include "agrimot/track/detection.hpp"
 #include "agrimot/track/frame_result.hpp"
 #include "agrimot/track/track.hpp"
@@ -53,12 +56,19 @@ inline void check_config(const TrackerConfig& c) {
   if (!(std::isfinite(c.recovery_gate) && (c.recovery_gate == 0 || c.recovery_gate >= c.gate))) {
     fail("recovery_gate must be 0 (off) or finite and >= gate");
   }
+  if (!(std::isfinite(c.index_cell) && c.index_cell > 0)) fail("index_cell must be finite and > 0");
 }
 
 }  // namespace detail
 
 /// Multi-object tracker over 3D detections. `Model` is a motion model policy (ConstantPosition for
 /// static fruit, ConstantVelocity for moving objects) whose state starts with the 3D position.
+///
+/// The cost of a frame does not grow with the tracks far from the camera (docs/performance.md):
+/// with a model whose prediction can be deferred, a track is predicted only when it is costed or
+/// read, the spatial index finds the tracks that can pass the gate with each detection, and the
+/// lifecycle needs no pass over all tracks. The world model is the same, to the last bit, as that
+/// of a tracker that predicts and costs every track on every frame (TrackerConfig::spatial_index).
 template <class Scalar, class Model>
 class Tracker {
  public:
@@ -70,8 +80,14 @@ class Tracker {
       : Tracker(config, model_from(config)) {}
 
   /// A tracker with an explicitly configured motion model (config.process_noise is not used).
-  Tracker(const TrackerConfig& config, const Model& model) : config_(config), model_(model) {
-    detail::check_config(config_);
+  /// Throws InvalidArgument for a bad configuration or a model with bad noise parameters.
+  Tracker(const TrackerConfig& config, const Model& model)
+      : config_(checked(config)),
+        model_(model),
+        index_(static_cast<Scalar>(std::max(config.gate, config.recovery_gate)),
+               static_cast<Scalar>(config.index_cell), noise_per_step(model),
+               config.cost == CostModel::innovation) {
+    model_.Q(Scalar(0));  // validates the model's noise parameters
   }
 
   /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). Throws
@@ -84,51 +100,95 @@ class Tracker {
     return result;
   }
 
-  /// As above, filling `result` so that its storage is reused from frame to frame.
+  /// As above, filling `result` so that its storage is reused from frame to frame: a frame like
+  /// earlier ones then allocates nothing.
   void step(const std::vector<DetectionType>& detections, Scalar stamp, FrameResult& result) {
     check_frame(detections, stamp);
     result.clear();
-    if (frame_ > 0) {
-      for (auto& track : tracks_) track.predict(model_, stamp - last_stamp_);
-    }
+    const Scalar dt = frame_ > 0 ? stamp - last_stamp_ : Scalar(0);
     last_stamp_ = stamp;
     result.frame = ++frame_;
-
-    associate(detections);
+    if constexpr (!deferred) {
+      for (auto& track : tracks_) track.predict(model_, dt);
+    }
+    collect_candidates(detections);
+    assignment_.solve_pass(static_cast<Scalar>(config_.gate), config_.gate_policy);
+    if (config_.recovery_gate > 0) {
+      assignment_.solve_pass(static_cast<Scalar>(config_.recovery_gate), GatePolicy::forbid);
+    }
     apply_associations(detections, result);
     remove_missed(result);
     start_tracks(detections, result);
   }
 
-  /// The world model: every live track (tentative and confirmed), in increasing id order.
-  const std::vector<TrackType>& tracks() const noexcept { return tracks_; }
-  /// The live track with this id, or null.
+  /// The world model: every live track (tentative and confirmed), in increasing id order. The first
+  /// call after a step brings every track not touched by it up to date (O(tracks)); tracks far
+  /// from the camera are not predicted on each frame but here, with the same numbers. Like every
+  /// member of Tracker, it must not run concurrently with another call on the same tracker.
+  const std::vector<TrackType>& tracks() const noexcept {
+    if constexpr (deferred) {
+      if (synced_frame_ != frame_) {
+        for (auto& track : tracks_) track.catch_up(model_, frame_);
+        synced_frame_ = frame_;
+      }
+    }
+    return tracks_;
+  }
+
+  /// The live track with this id, brought up to date, or null (O(log tracks)).
   const TrackType* find(TrackId id) const noexcept {
     const auto it = std::lower_bound(tracks_.begin(), tracks_.end(), id,
                                      [](const TrackType& t, TrackId key) { return t.id() < key; });
-    return it != tracks_.end() && it->id() == id ? &*it : nullptr;
+    if (it == tracks_.end() || it->id() != id) return nullptr;
+    if constexpr (deferred) it->catch_up(model_, frame_);
+    return &*it;
   }
 
   /// Number of confirmed tracks: the world model's object count.
-  std::size_t confirmed_count() const noexcept {
-    std::size_t n = 0;
-    for (const auto& track : tracks_) n += track.confirmed() ? 1 : 0;
-    return n;
-  }
+  std::size_t confirmed_count() const noexcept { return confirmed_; }
 
   const TrackerConfig& config() const noexcept { return config_; }
   const Model& model() const noexcept { return model_; }
   /// Frames processed so far.
   std::int64_t frame() const noexcept { return frame_; }
 
+  /// Bytes the tracker keeps per live track besides the Track itself: its slot, the spatial
+  /// index with its cell tables and agenda (elements in use; a vector's spare capacity, like that
+  /// of the track list, is not counted). sizeof(TrackType) plus this is the memory of one track.
+  double index_bytes_per_track() const noexcept {
+    if (tracks_.empty()) return 0;
+    const std::size_t bytes =
+        (slot_of_.size() + position_of_.size() + row_of_slot_.size() + free_slots_.size()) *
+            sizeof(std::uint32_t) +
+        index_.bytes();
+    return static_cast<double>(bytes) / static_cast<double>(tracks_.size());
+  }
+
  private:
   using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  static constexpr bool deferred = detail::DeferredPrediction<Model>::available;
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+  static const TrackerConfig& checked(const TrackerConfig& config) {
+    detail::check_config(config);
+    return config;
+  }
 
   static Model model_from(const TrackerConfig& config) {
     Model model;
     detail::set_process_noise(model, static_cast<Scalar>(config.process_noise));
     return model;
   }
+
+  static Scalar noise_per_step(const Model& model) {
+    if constexpr (deferred) {
+      return detail::DeferredPrediction<Model>::noise_per_step(model);
+    } else {
+      return Scalar(0);
+    }
+  }
+
+  bool indexed() const noexcept { return deferred && config_.spatial_index; }
 
   void check_frame(const std::vector<DetectionType>& detections, Scalar stamp) const {
     if (!std::isfinite(stamp)) throw InvalidArgument("Tracker::step: stamp is not finite");
@@ -138,145 +198,234 @@ class Tracker {
     }
     for (std::size_t j = 0; j < detections.size(); ++j) {
       const auto& d = detections[j];
-      const std::string what = "detection " + std::to_string(j);
-      validate(d.position, what.c_str());
+      try {
+        validate(d.position, "detection");
+      } catch (const InvalidArgument&) {
+        // Checked again under its full name: the text is built for a bad detection only.
+        validate(d.position, ("detection " + std::to_string(j)).c_str());
+        throw;
+      }
       if (!std::isfinite(d.score) || !std::isfinite(d.box.x) || !std::isfinite(d.box.y) ||
           !std::isfinite(d.box.w) || !std::isfinite(d.box.h)) {
-        throw InvalidArgument("Tracker::step: " + what + " has a non-finite score or box");
+        throw InvalidArgument("Tracker::step: detection " + std::to_string(j) +
+                              " has a non-finite score or box");
       }
     }
   }
 
-  /// Candidate pairs of (track, detection) of the same label whose cost is within the widest gate.
+  /// Candidate pairs of (track, detection) of the same label whose cost is within the widest gate,
+  /// handed to the assignment; each track with a candidate becomes one of its rows.
   void collect_candidates(const std::vector<DetectionType>& detections) {
     const Scalar widest = static_cast<Scalar>(std::max(config_.gate, config_.recovery_gate));
-    candidates_.clear();
+    assignment_.reset(static_cast<int>(detections.size()));
+    for (const std::uint32_t slot : row_slot_) row_of_slot_[slot] = none;
+    row_slot_.clear();
+    row_position_.clear();
+    row_llt_.clear();
+    const auto cost_of = [&](int row, const DetectionType& d) {
+      return detail::association_cost(config_.cost, row_position_[static_cast<std::size_t>(row)],
+                                      row_llt_[static_cast<std::size_t>(row)], d.position);
+    };
+    if (indexed()) {
+      index_.advance(frame_);
+      index_.pairs(detections, frame_, [&](std::uint32_t slot, std::uint32_t j) {
+        std::uint32_t row = row_of_slot_[slot];
+        if (row == none) row = add_row(slot);
+        const Scalar c = cost_of(static_cast<int>(row), detections[j]);
+        if (c <= widest) assignment_.add(static_cast<int>(row), static_cast<int>(j), c);
+      });
+      return;
+    }
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
-      const Gaussian<Scalar, 3> predicted = tracks_[i].position();
-      const Eigen::LLT<Matrix3> llt(predicted.cov);
-      if (llt.info() != Eigen::Success) {
-        throw NumericalError("Tracker: track " + std::to_string(tracks_[i].id()) +
-                             " lost positive definiteness");
-      }
+      const int row = static_cast<int>(add_row(slot_of_[i]));
       for (std::size_t j = 0; j < detections.size(); ++j) {
         if (detections[j].label != tracks_[i].label()) continue;
-        const Scalar c =
-            detail::association_cost(config_.cost, predicted, llt, detections[j].position);
-        if (c <= widest) candidates_.push_back({static_cast<int>(i), static_cast<int>(j), c});
+        const Scalar c = cost_of(row, detections[j]);
+        if (c <= widest) assignment_.add(row, static_cast<int>(j), c);
       }
     }
   }
 
-  /// Fills track_match_ / detection_match_ with the index of the partner, or -1.
-  void associate(const std::vector<DetectionType>& detections) {
-    collect_candidates(detections);
-    track_match_.assign(tracks_.size(), -1);
-    detection_match_.assign(detections.size(), -1);
-    solve_pass(static_cast<Scalar>(config_.gate), config_.gate_policy);
-    if (config_.recovery_gate > 0) {
-      solve_pass(static_cast<Scalar>(config_.recovery_gate), GatePolicy::forbid);
+  /// Makes the track in `slot` a row of this frame's assignment: its position predicted to this
+  /// frame and the Cholesky factor of its covariance.
+  std::uint32_t add_row(std::uint32_t slot) {
+    TrackType& track = tracks_[position_of_[slot]];
+    if constexpr (deferred) track.catch_up(model_, frame_);
+    const Gaussian<Scalar, 3> predicted = track.position();
+    const Eigen::LLT<Matrix3> llt(predicted.cov);
+    if (llt.info() != Eigen::Success) {
+      throw NumericalError("Tracker: track " + std::to_string(track.id()) +
+                           " lost positive definiteness");
     }
-  }
-
-  /// One gated assignment among the tracks and detections still unmatched.
-  void solve_pass(Scalar gate, GatePolicy policy) {
-    const int n_tracks = static_cast<int>(track_match_.size());
-    const int n_detections = static_cast<int>(detection_match_.size());
-    problem_.rows = n_tracks;
-    problem_.cols = n_detections;
-    problem_.entries.clear();
-    const Scalar shift = policy == GatePolicy::unassigned_cost ? gate : Scalar(0);
-    for (const auto& e : candidates_) {
-      if (e.cost <= gate && track_match_[e.row] == -1 && detection_match_[e.col] == -1) {
-        problem_.entries.push_back({e.row, e.col, static_cast<double>(e.cost - shift)});
-      }
-    }
-    if (policy == GatePolicy::unassigned_cost) {
-      // With every pair's cost shifted by -gate, leaving track i unmatched costs 0: a dummy
-      // column of its own.
-      problem_.cols += n_tracks;
-      for (int i = 0; i < n_tracks; ++i) {
-        if (track_match_[i] == -1) problem_.entries.push_back({i, n_detections + i, 0.0});
-      }
-    }
-    const Assignment a = solve_assignment(problem_);
-    for (std::size_t i = 0; i < track_match_.size(); ++i) {
-      const int j = a.row_to_col[i];
-      if (j >= 0 && static_cast<std::size_t>(j) < detection_match_.size()) {
-        track_match_[i] = j;
-        detection_match_[static_cast<std::size_t>(j)] = static_cast<int>(i);
-      }
-    }
+    const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
+    row_of_slot_[slot] = row;
+    row_slot_.push_back(slot);
+    row_position_.push_back(predicted);
+    row_llt_.push_back(llt);
+    return row;
   }
 
   void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
-    result.detection_track.resize(detections.size());
-    for (std::size_t i = 0; i < tracks_.size(); ++i) {
-      const int j = track_match_[i];
-      auto& track = tracks_[i];
-      if (j < 0) {
-        track.miss();
-        continue;
-      }
+    detail::resize_with_room(result.detection_track, detections.size());
+    for (int row = 0; row < assignment_.rows(); ++row) {
+      const int j = assignment_.col_of(row);
+      if (j < 0) continue;
+      const std::uint32_t slot = row_slot_[static_cast<std::size_t>(row)];
+      TrackType& track = tracks_[position_of_[slot]];
       track.associate(model_, detections[static_cast<std::size_t>(j)], frame_);
       if (config_.covariance_floor > 0) {
         track.floor_position_covariance(static_cast<Scalar>(config_.covariance_floor));
       }
-      if (!track.confirmed() && track.consecutive_hits() > config_.n_init) track.confirm();
+      if (!track.confirmed() && track.consecutive_hits() > config_.n_init) {
+        track.confirm();
+        ++confirmed_;
+      }
       result.detection_track[static_cast<std::size_t>(j)] = track.id();
+      touched(slot, track);
     }
   }
 
+  /// Tells the index and the expiry agenda about a track born or updated on this frame.
+  void touched(std::uint32_t slot, const TrackType& track) {
+    if (indexed()) index_.set(slot, track.position(), track.label(), frame_);
+    if (config_.max_misses) expiry_.push_back({frame_, slot, track.id()});
+  }
+
+  /// Removes the tentative tracks that missed this frame (each tentative track is in the short
+  /// list tentative_) and the confirmed ones whose misses now exceed max_misses (each has an entry
+  /// in expiry_, in frame order, from its last association).
   void remove_missed(FrameResult& result) {
+    removed_.clear();
     std::size_t kept = 0;
-    for (std::size_t i = 0; i < tracks_.size(); ++i) {
-      const auto& track = tracks_[i];
-      const bool missed = track_match_[i] < 0;
-      const bool expired =
-          !track.confirmed() || (config_.max_misses && track.misses() > *config_.max_misses);
-      if (missed && expired) {
-        result.removals.push_back(track.id());
-        continue;
+    for (const std::uint32_t slot : tentative_) {
+      const TrackType& track = tracks_[position_of_[slot]];
+      if (track.last_frame() != frame_) {
+        removed_.push_back(slot);
+      } else if (!track.confirmed()) {
+        tentative_[kept++] = slot;
       }
-      if (kept != i) tracks_[kept] = tracks_[i];
-      ++kept;
     }
-    tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(kept), tracks_.end());
+    tentative_.resize(kept);
+    if (config_.max_misses) expire(static_cast<std::int64_t>(*config_.max_misses));
+    if (removed_.empty()) return;
+
+    std::uint32_t first = none;
+    for (const std::uint32_t slot : removed_) {
+      const std::uint32_t at = position_of_[slot];
+      const TrackType& track = tracks_[at];
+      result.removals.push_back(track.id());
+      if (track.confirmed()) --confirmed_;
+      if (indexed()) index_.erase(slot);
+      position_of_[slot] = none;
+      free_slots_.push_back(slot);
+      first = std::min(first, at);
+    }
+    std::sort(result.removals.begin(), result.removals.end());
+    // Only the tracks after the first removed one move: tentative tracks are among the youngest,
+    // and a confirmed track expires max_misses frames after it was last seen, so what moves is
+    // about the tracks born since then.
+    std::size_t write = first;
+    for (std::size_t read = first; read < tracks_.size(); ++read) {
+      const std::uint32_t slot = slot_of_[read];
+      if (position_of_[slot] == none) continue;
+      if (write != read) {
+        tracks_[write] = tracks_[read];
+        slot_of_[write] = slot;
+        position_of_[slot] = static_cast<std::uint32_t>(write);
+      }
+      ++write;
+    }
+    tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(write), tracks_.end());
+    slot_of_.resize(write);
+  }
+
+  /// Finds the confirmed tracks last associated exactly max_misses + 1 frames ago.
+  void expire(std::int64_t max_misses) {
+    const std::int64_t last_seen = frame_ - max_misses - 1;
+    for (; expiry_head_ < expiry_.size() && expiry_[expiry_head_].frame <= last_seen;
+         ++expiry_head_) {
+      const Expiry& e = expiry_[expiry_head_];
+      const std::uint32_t at = position_of_[e.slot];
+      if (at == none || tracks_[at].id() != e.id) continue;  // removed since
+      const TrackType& track = tracks_[at];
+      if (track.confirmed() && track.last_frame() == e.frame) removed_.push_back(e.slot);
+    }
+    if (2 * expiry_head_ > expiry_.size()) {
+      expiry_.erase(expiry_.begin(), expiry_.begin() + static_cast<std::ptrdiff_t>(expiry_head_));
+      expiry_head_ = 0;
+    }
   }
 
   void start_tracks(const std::vector<DetectionType>& detections, FrameResult& result) {
     const TrackStatus status =
         config_.n_init == 0 ? TrackStatus::confirmed : TrackStatus::tentative;
     for (std::size_t j = 0; j < detections.size(); ++j) {
-      if (detection_match_[j] != -1) continue;
+      if (assignment_.row_of(static_cast<int>(j)) != -1) continue;
+      const std::uint32_t slot = new_slot();
+      position_of_[slot] = static_cast<std::uint32_t>(tracks_.size());
+      slot_of_.push_back(slot);
       tracks_.emplace_back(next_id_, model_, detections[j], frame_, status);
+      TrackType& track = tracks_.back();
       if (config_.covariance_floor > 0) {
-        tracks_.back().floor_position_covariance(static_cast<Scalar>(config_.covariance_floor));
+        track.floor_position_covariance(static_cast<Scalar>(config_.covariance_floor));
       }
+      if (track.confirmed()) {
+        ++confirmed_;
+      } else {
+        tentative_.push_back(slot);
+      }
+      touched(slot, track);
       result.detection_track[j] = next_id_;
       result.births.push_back(next_id_);
       ++next_id_;
     }
   }
 
-  struct Candidate {
-    int row;  ///< track index
-    int col;  ///< detection index
-    Scalar cost;
+  std::uint32_t new_slot() {
+    if (!free_slots_.empty()) {
+      const std::uint32_t slot = free_slots_.back();
+      free_slots_.pop_back();
+      return slot;
+    }
+    position_of_.push_back(none);
+    row_of_slot_.push_back(none);
+    return static_cast<std::uint32_t>(position_of_.size() - 1);
+  }
+
+  /// A confirmed track's last association, to check max_misses frames later.
+  struct Expiry {
+    std::int64_t frame;
+    std::uint32_t slot;
+    TrackId id;
   };
 
   TrackerConfig config_;
   Model model_;
-  std::vector<TrackType> tracks_;
+  /// In id order. Mutable: reading brings deferred predictions up to date (tracks(), find()).
+  mutable std::vector<TrackType> tracks_;
+  mutable std::int64_t synced_frame_ = 0;
   TrackId next_id_ = 1;
   std::int64_t frame_ = 0;
   Scalar last_stamp_ = 0;
+  std::size_t confirmed_ = 0;
+
+  // Each track has a slot, a number that stays while it lives (tracks_ positions shift when
+  // tracks are removed): the index, the lists below and the assignment name tracks by slot.
+  std::vector<std::uint32_t> slot_of_;      ///< per position in tracks_
+  std::vector<std::uint32_t> position_of_;  ///< per slot; none when free
+  std::vector<std::uint32_t> free_slots_;
+  std::vector<std::uint32_t> tentative_;  ///< slots of the tentative tracks
+  std::vector<Expiry> expiry_;            ///< in frame order; used with max_misses only
+  std::size_t expiry_head_ = 0;
+  detail::SpatialIndex<Scalar> index_;
 
   // Per-step scratch, kept to reuse its storage.
-  std::vector<Candidate> candidates_;
-  std::vector<int> track_match_;
-  std::vector<int> detection_match_;
-  SparseCost problem_;
+  detail::GatedAssignment<Scalar> assignment_;
+  std::vector<std::uint32_t> row_of_slot_;  ///< per slot: its row this frame, or none
+  std::vector<std::uint32_t> row_slot_;     ///< per row: its slot
+  std::vector<Gaussian<Scalar, 3>> row_position_;
+  std::vector<Eigen::LLT<Matrix3>> row_llt_;
+  std::vector<std::uint32_t> removed_;
 };
 
 /// Tracker of static objects (fruit) in double precision: the paper's world model.

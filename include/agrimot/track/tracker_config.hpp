@@ -31,6 +31,15 @@ struct TrackerConfig {
   /// It recovers true associations that the first gate rejects (one in twenty at 0.95) instead of
   /// starting duplicate tracks from them, while confident pairs are settled first. 0 disables it.
   double recovery_gate = 0;
+  /// Whether each frame looks only at the tracks that can pass the gate with a detection, found
+  /// through a spatial index of the world model, instead of costing every track against every
+  /// detection. Both give the same world model to the last bit; the index makes a frame cost the
+  /// same whatever the number of tracks far from the camera. It serves motion models whose
+  /// prediction can be deferred (ConstantPosition); with others every track is costed.
+  bool spatial_index = true;
+  /// Edge (m) of the spatial index's finest cells, coarser levels doubling it: a matter of speed
+  /// only, best near the reach of a typical gate (a few centimetres for fruit).
+  double index_cell = 0.05;
 
   /// Exactly the paper (§2.4): eq. (2) cost, χ²(0.95, 3 DoF) gate applied before the Hungarian
   /// solve, tentative tracks dropped on their first miss, confirmed tracks never removed; the

@@ -31,6 +31,14 @@ inline bool is_forbidden(double x, long long row, long long col) {
   return false;
 }
 
+/// True when the n doubles at c are all +inf (forbidden pairs). No early exit, so that the loop
+/// vectorises.
+inline bool all_forbidden(const double* c, int n) {
+  bool all = true;
+  for (int k = 0; k < n; ++k) all &= c[k] == std::numeric_limits<double>::infinity();
+  return all;
+}
+
 /// True when the n doubles at c are all finite with |c| <= max_abs_cost.
 inline bool all_ordinary(const double* c, std::size_t n) {
   return std::all_of(c, c + n, [](double x) { return std::abs(x) <= max_abs_cost; });
