@@ -13,6 +13,29 @@
 #include "agrimot/core/validation.hpp"
 
 namespace agrimot {
+namespace detail {
+
+/// Solves (L Lᵀ) X = B in place for a lower-triangular fixed-size L by forward and back
+/// substitution, column by column: at the sizes of a Kalman gain this is a few dozen operations,
+/// where Eigen's general triangular solver packs blocks for a large matrix product.
+template <class Scalar, int k, int cols>
+void cholesky_solve_in_place(const Eigen::Matrix<Scalar, k, k>& L,
+                             Eigen::Matrix<Scalar, k, cols>& B) {
+  for (int c = 0; c < cols; ++c) {
+    for (int i = 0; i < k; ++i) {
+      Scalar v = B(i, c);
+      for (int j = 0; j < i; ++j) v -= L(i, j) * B(j, c);
+      B(i, c) = v / L(i, i);
+    }
+    for (int i = k - 1; i >= 0; --i) {
+      Scalar v = B(i, c);
+      for (int j = i + 1; j < k; ++j) v -= L(j, i) * B(j, c);
+      B(i, c) = v / L(i, i);
+    }
+  }
+}
+
+}  // namespace detail
 
 /// Propagates the state over dt: x = F x, P = F P Fᵀ + Q, P made exactly symmetric. Throws
 /// InvalidArgument for a non-finite entry in x, or (from the model) a negative or non-finite dt or
@@ -69,7 +92,10 @@ void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_di
         "update: the innovation covariance S = H P H^T + R is not positive definite");
   }
   // K = P Hᵀ S⁻¹, so Kᵀ = S⁻¹ H Pᵀ (S is symmetric).
-  const Eigen::Matrix<Scalar, n, k> K = llt.solve(H * x.cov.transpose()).transpose();
+  Eigen::Matrix<Scalar, k, n> Kt = H * x.cov.transpose();
+  const Eigen::Matrix<Scalar, k, k> L = llt.matrixL();
+  detail::cholesky_solve_in_place(L, Kt);
+  const Eigen::Matrix<Scalar, n, k> K = Kt.transpose();
   x.mean += K * (z.mean - H * x.mean);
   const Eigen::Matrix<Scalar, n, n> I_KH = Eigen::Matrix<Scalar, n, n>::Identity() - K * H;
   x.cov = I_KH * x.cov * I_KH.transpose() + K * R * K.transpose();
