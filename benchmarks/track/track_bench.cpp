@@ -70,7 +70,7 @@ void BM_CostMatrix(benchmark::State& state) {
     matrix.rows = matrix.cols = static_cast<int>(n);
     matrix.entries.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::LLT<Eigen::Matrix3d> llt(tracks[i].cov);
+      const agrimot::SmallCholesky<double, 3> llt(tracks[i].cov);
       for (std::size_t j = 0; j < n; ++j) {
         const double c =
             agrimot::detail::association_cost(cost, tracks[i], llt, detections[j].position);

@@ -59,7 +59,7 @@ class ReferenceTracker {
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
       const Gaussian3d p{tracks_[i].x.mean.template head<3>(),
                          tracks_[i].x.cov.template topLeftCorner<3, 3>()};
-      const Eigen::LLT<Eigen::Matrix3d> llt(p.cov);
+      const SmallCholesky<double, 3> llt(p.cov);
       for (std::size_t j = 0; j < detections.size(); ++j) {
         if (detections[j].label != tracks_[i].label) continue;
         const double c = detail::association_cost(config_.cost, p, llt, detections[j].position);

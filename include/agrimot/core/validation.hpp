@@ -15,6 +15,7 @@
 
 #include "agrimot/core/error.hpp"
 #include "agrimot/core/gaussian.hpp"
+#include "agrimot/core/small_cholesky.hpp"
 
 namespace agrimot {
 namespace detail {
@@ -85,10 +86,16 @@ template <class Derived>
 void check_positive_definite(const Eigen::MatrixBase<Derived>& m, const char* what,
                              const char* part) {
   check_square(m, what, part);
-  const Eigen::LLT<typename Derived::PlainObject> llt(m);
-  // A NaN or inf in the lower triangle does not always make the factorization report failure,
-  // but it always reaches the diagonal of the factor.
-  if (llt.info() == Eigen::Success && llt.matrixLLT().diagonal().allFinite()) return;
+  constexpr int n = Derived::RowsAtCompileTime;
+  if constexpr (n != Eigen::Dynamic && n == Derived::ColsAtCompileTime) {
+    using Scalar = typename Derived::Scalar;
+    if (SmallCholesky<Scalar, n>(Eigen::Matrix<Scalar, n, n>(m)).ok()) return;
+  } else {
+    const Eigen::LLT<typename Derived::PlainObject> llt(m);
+    // A NaN or inf in the lower triangle does not always make the factorization report failure,
+    // but it always reaches the diagonal of the factor.
+    if (llt.info() == Eigen::Success && llt.matrixLLT().diagonal().allFinite()) return;
+  }
   throw_invalid(what, part, "is not positive definite (its Cholesky factorization fails)");
 }
 

@@ -4,39 +4,15 @@
 /// filter/constant_velocity.hpp): a type with ScalarType, state_dim, measurement_dim, F(dt), Q(dt)
 /// and H(). The state is a Gaussian (x = mean, P = cov); a measurement z carries R as its cov.
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "agrimot/core/error.hpp"
 #include "agrimot/core/gaussian.hpp"
+#include "agrimot/core/small_cholesky.hpp"
 #include "agrimot/core/symmetrize.hpp"
 #include "agrimot/core/validation.hpp"
 
 namespace agrimot {
-namespace detail {
-
-/// Solves (L Lᵀ) X = B in place for a lower-triangular fixed-size L by forward and back
-/// substitution, column by column: at the sizes of a Kalman gain this is a few dozen operations,
-/// where Eigen's general triangular solver packs blocks for a large matrix product.
-template <class Scalar, int k, int cols>
-void cholesky_solve_in_place(const Eigen::Matrix<Scalar, k, k>& L,
-                             Eigen::Matrix<Scalar, k, cols>& B) {
-  for (int c = 0; c < cols; ++c) {
-    for (int i = 0; i < k; ++i) {
-      Scalar v = B(i, c);
-      for (int j = 0; j < i; ++j) v -= L(i, j) * B(j, c);
-      B(i, c) = v / L(i, i);
-    }
-    for (int i = k - 1; i >= 0; --i) {
-      Scalar v = B(i, c);
-      for (int j = i + 1; j < k; ++j) v -= L(j, i) * B(j, c);
-      B(i, c) = v / L(i, i);
-    }
-  }
-}
-
-}  // namespace detail
-
 /// Propagates the state over dt: x = F x, P = F P Fᵀ + Q, P made exactly symmetric. Throws
 /// InvalidArgument for a non-finite entry in x, or (from the model) a negative or non-finite dt or
 /// noise parameter.
@@ -68,7 +44,7 @@ Gaussian<typename Model::ScalarType, Model::measurement_dim> predict_measurement
 }
 
 /// Corrects the state with a measurement z (mean z, covariance R): S = H P Hᵀ + R,
-/// K = P Hᵀ S⁻¹ (from a Cholesky solve, no explicit inverse), x = x + K (z − H x), and P in the
+/// K = P Hᵀ S⁻¹ (by Cholesky substitution, no explicit inverse), x = x + K (z − H x), and P in the
 /// Joseph form (I − K H) P (I − K H)ᵀ + K R Kᵀ, which stays symmetric positive definite under
 /// rounding where the short form (I − K H) P does not; P is then made exactly symmetric.
 /// Preconditions: P and R symmetric (validate() checks detections). Throws InvalidArgument for a
@@ -86,15 +62,14 @@ void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_di
   const typename Model::MeasurementMatrix H = m.H();
   const Eigen::Matrix<Scalar, k, k>& R = z.cov;
   const Eigen::Matrix<Scalar, k, k> S = H * x.cov * H.transpose() + R;
-  const Eigen::LLT<Eigen::Matrix<Scalar, k, k>> llt(S);
-  if (llt.info() != Eigen::Success || !llt.matrixLLT().diagonal().allFinite()) {
+  const SmallCholesky<Scalar, k> llt(S);
+  if (!llt.ok()) {
     throw NumericalError(
         "update: the innovation covariance S = H P H^T + R is not positive definite");
   }
   // K = P Hᵀ S⁻¹, so Kᵀ = S⁻¹ H Pᵀ (S is symmetric).
   Eigen::Matrix<Scalar, k, n> Kt = H * x.cov.transpose();
-  const Eigen::Matrix<Scalar, k, k> L = llt.matrixL();
-  detail::cholesky_solve_in_place(L, Kt);
+  llt.solve_in_place(Kt);
   const Eigen::Matrix<Scalar, n, k> K = Kt.transpose();
   x.mean += K * (z.mean - H * x.mean);
   const Eigen::Matrix<Scalar, n, n> I_KH = Eigen::Matrix<Scalar, n, n>::Identity() - K * H;

@@ -4,10 +4,10 @@
 
 #include <cstdint>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "agrimot/core/gaussian.hpp"
+#include "agrimot/core/small_cholesky.hpp"
 
 namespace agrimot {
 
@@ -25,21 +25,20 @@ namespace detail {
 
 /// Squared Mahalanobis distance dᵀ Σ⁻¹ d given the Cholesky factor of Σ.
 template <class Scalar>
-Scalar squared_mahalanobis(const Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>>& cov_llt,
+Scalar squared_mahalanobis(const SmallCholesky<Scalar, 3>& cov_llt,
                            const Eigen::Matrix<Scalar, 3, 1>& d) {
-  const Eigen::Matrix<Scalar, 3, 1> w = cov_llt.matrixL().solve(d);
-  return w.squaredNorm();
+  return cov_llt.solve_lower(d).squaredNorm();
 }
 
 /// Cost of pairing a predicted track position with a detection; `track_llt` is the Cholesky factor
 /// of the track's predicted position covariance (used by CostModel::paper).
 template <class Scalar>
 Scalar association_cost(CostModel model, const Gaussian<Scalar, 3>& track,
-                        const Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>>& track_llt,
+                        const SmallCholesky<Scalar, 3>& track_llt,
                         const Gaussian<Scalar, 3>& detection) {
   const Eigen::Matrix<Scalar, 3, 1> d = detection.mean - track.mean;
   if (model == CostModel::paper) return squared_mahalanobis(track_llt, d);
-  const Eigen::LLT<Eigen::Matrix<Scalar, 3, 3>> innovation_llt(track.cov + detection.cov);
+  const SmallCholesky<Scalar, 3> innovation_llt(track.cov + detection.cov);
   return squared_mahalanobis(innovation_llt, d);
 }
 

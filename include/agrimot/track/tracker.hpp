@@ -11,9 +11,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "agrimot/core/error.hpp"
+#include "agrimot/core/small_cholesky.hpp"
 #include "agrimot/core/validation.hpp"
 #include "agrimot/filter/constant_position.hpp"
 #include "agrimot/filter/constant_velocity.hpp"
@@ -165,7 +164,6 @@ class Tracker {
   }
 
  private:
-  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
   static constexpr bool deferred = detail::DeferredPrediction<Model>::available;
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
@@ -252,8 +250,8 @@ class Tracker {
     TrackType& track = tracks_[position_of_[slot]];
     if constexpr (deferred) track.catch_up(model_, frame_);
     const Gaussian<Scalar, 3> predicted = track.position();
-    const Eigen::LLT<Matrix3> llt(predicted.cov);
-    if (llt.info() != Eigen::Success) {
+    const SmallCholesky<Scalar, 3> llt(predicted.cov);
+    if (!llt.ok()) {
       throw NumericalError("Tracker: track " + std::to_string(track.id()) +
                            " lost positive definiteness");
     }
@@ -424,7 +422,7 @@ class Tracker {
   std::vector<std::uint32_t> row_of_slot_;  ///< per slot: its row this frame, or none
   std::vector<std::uint32_t> row_slot_;     ///< per row: its slot
   std::vector<Gaussian<Scalar, 3>> row_position_;
-  std::vector<Eigen::LLT<Matrix3>> row_llt_;
+  std::vector<SmallCholesky<Scalar, 3>> row_llt_;
   std::vector<std::uint32_t> removed_;
 };
 
