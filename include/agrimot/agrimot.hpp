@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The whole core of agrimot (Eigen only): math, filters, assignment, tracking, perception and
-/// evaluation.
+/// The whole core of agrimot (Eigen only): math, filters, assignment, tracking, perception, the
+/// dataset value types and evaluation. The experiment pipeline (<agrimot/experiment/...>) runs
+/// plants on threads and is included on its own.
 /// File formats are in <agrimot/io/...> (target agrimot::io), the synthetic greenhouse in
 /// <agrimot/sim/...> (agrimot::sim), adapters in <agrimot/opencv|l515|abb/...>.
 
@@ -34,6 +35,11 @@
 #include "agrimot/perception/roi.hpp"
 #include "agrimot/perception/sensor_model.hpp"
 #include "agrimot/perception/sphere_fit.hpp"
+
+#include "agrimot/dataset/frame_record.hpp"
+#include "agrimot/dataset/pinhole_camera.hpp"
+#include "agrimot/dataset/sequence.hpp"
+#include "agrimot/dataset/sequence_source.hpp"
 
 #include "agrimot/eval/camera_counts.hpp"
 #include "agrimot/eval/counting.hpp"

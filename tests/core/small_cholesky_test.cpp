@@ -16,7 +16,7 @@ TEST_CASE("a 3 x 3 factor worked by hand, and solves with it", "[core]") {
   L << 2, 0, 0, 1, 2, 0, 1, 1, 2;
   const SmallCholesky<double, 3> chol(A);
   REQUIRE(chol.ok());
-  CHECK(chol.matrixL() == L);
+  CHECK(chol.factor() == L);
   // b = A (1, -1, 2): L⁻¹ b = (3, 0, 4), whose squared norm bᵀ A⁻¹ b = bᵀ (1, -1, 2) = 25.
   const Eigen::Vector3d b(6, 3, 11);
   CHECK(chol.solve_lower(b) == Eigen::Vector3d(3, 0, 4));
@@ -63,6 +63,6 @@ TEST_CASE("the factor agrees with Eigen's LLT on random covariances", "[core]") 
     const Eigen::LLT<Eigen::Matrix3d> eigen(A);
     REQUIRE(ours.ok());
     const Eigen::Matrix3d L = eigen.matrixL();
-    CHECK((ours.matrixL() - L).cwiseAbs().maxCoeff() <= 1e-12 * L.cwiseAbs().maxCoeff());
+    CHECK((ours.factor() - L).cwiseAbs().maxCoeff() <= 1e-12 * L.cwiseAbs().maxCoeff());
   }
 }

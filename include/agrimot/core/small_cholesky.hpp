@@ -38,7 +38,7 @@ class SmallCholesky {
   /// True when A was positive definite and its factor is finite.
   bool ok() const noexcept { return ok_; }
   /// L, lower triangular (zero above the diagonal).
-  const Matrix& matrixL() const noexcept { return L_; }
+  const Matrix& factor() const noexcept { return L_; }
 
   /// L⁻¹ b by forward substitution: its squared norm is bᵀ A⁻¹ b.
   Vector solve_lower(const Vector& b) const {

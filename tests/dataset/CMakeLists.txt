@@ -1,0 +1,1 @@
+agrimot_add_test(agrimot_dataset_tests SOURCES pinhole_camera_test.cpp)
