@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agrimot/core/error.hpp"
+#include "agrimot/io/detail/json_fields.hpp"
 #include "agrimot/track/detection.hpp"
 
 namespace agrimot::io {
@@ -24,33 +25,6 @@ struct DetectionFrame {
 };
 
 namespace detail {
-
-/// Thrown with the JSON path of the offending field; callers add file and line.
-inline void require(bool ok, const std::string& path, const std::string& problem) {
-  if (!ok) throw InvalidArgument(path + ": " + problem);
-}
-
-inline const nlohmann::json& field(const nlohmann::json& object, const char* key,
-                                   const std::string& path) {
-  const auto it = object.find(key);
-  require(it != object.end(), path + "." + key, "missing");
-  return *it;
-}
-
-inline double number(const nlohmann::json& value, const std::string& path) {
-  require(value.is_number(), path, "must be a number");
-  return value.get<double>();
-}
-
-/// Reads an array of exactly `n` numbers into out[0..n).
-inline void numbers(const nlohmann::json& value, std::size_t n, const std::string& path,
-                    double* out) {
-  require(value.is_array() && value.size() == n, path,
-          "must be an array of " + std::to_string(n) + " numbers");
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i] = number(value[i], path + "[" + std::to_string(i) + "]");
-  }
-}
 
 inline Detection3d detection_from_json(const nlohmann::json& j, const std::string& path) {
   require(j.is_object(), path, "must be an object");

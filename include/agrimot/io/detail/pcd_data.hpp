@@ -6,13 +6,13 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
 #include "agrimot/core/error.hpp"
+#include "agrimot/io/detail/little_endian.hpp"
 #include "agrimot/io/detail/number_text.hpp"
 #include "agrimot/io/pcd_header.hpp"
 #include "agrimot/perception/point_cloud.hpp"
@@ -92,26 +92,6 @@ inline std::vector<FieldSpan> planar_spans(const PcdHeader& h) {
     offset += f.bytes() * h.points();
   }
   return spans;
-}
-
-template <class U>
-U load_le(const std::uint8_t* p) noexcept {
-  U value = 0;
-  for (std::size_t k = sizeof(U); k-- > 0;) value = static_cast<U>(value << 8 | p[k]);
-  return value;
-}
-
-template <class U>
-void store_le(U value, std::uint8_t* p) noexcept {
-  for (std::size_t k = 0; k < sizeof(U); ++k) p[k] = static_cast<std::uint8_t>(value >> (8 * k));
-}
-
-template <class Float, class Bits>
-Float bit_cast_to(Bits bits) noexcept {
-  static_assert(sizeof(Float) == sizeof(Bits), "bit_cast_to needs equal sizes");
-  Float value;
-  std::memcpy(&value, &bits, sizeof(value));
-  return value;
 }
 
 /// A floating-point value of `size` bytes (4 or 8) at p, as a Scalar.

@@ -1,0 +1,159 @@
+#pragma once
+/// \file
+/// One frame of 2D instance segmentations as JSON (docs/schema/image_detections.schema.json), the
+/// form detectron2 and pycocotools export: `{"frame": 1, "image_size": [h, w], "detections":
+/// [{"box": [x, y, w, h], "score": s, "label": l, "mask": {"size": [h, w], "counts": "<RLE>"}}]}`.
+/// Masks are COCO run-length encodings over the whole frame; "counts" is the compressed string
+/// (as written) or the uncompressed list of run lengths (also read). In memory a mask is stored
+/// for the region around its box and its true pixels.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agrimot/core/box.hpp"
+#include "agrimot/core/error.hpp"
+#include "agrimot/io/detail/box_json.hpp"
+#include "agrimot/io/detail/json_fields.hpp"
+#include "agrimot/io/detail/json_file.hpp"
+#include "agrimot/io/detail/mask_rle.hpp"
+#include "agrimot/perception/coco_rle.hpp"
+#include "agrimot/perception/detection2d.hpp"
+#include "agrimot/perception/mask.hpp"
+
+namespace agrimot::io {
+
+/// The content of one detections file.
+struct ImageDetections {
+  std::int64_t frame = 0;  ///< the frame index the file belongs to
+  int image_height = 0;    ///< of the colour image the masks cover
+  int image_width = 0;
+  std::vector<Detection2d> detections;
+};
+
+namespace detail {
+
+/// [h, w] of an image or mask, each >= 1.
+inline void size_from_json(const nlohmann::json& j, const std::string& path, int& height,
+                           int& width) {
+  require(j.is_array() && j.size() == 2, path, "must be [height, width]");
+  height = integer<int>(j[0], element_path(path, 0), 1);
+  width = integer<int>(j[1], element_path(path, 1), 1);
+}
+
+inline std::vector<std::uint32_t> rle_counts_from_json(const nlohmann::json& j,
+                                                       const std::string& path) {
+  if (j.is_string()) {
+    // decompress_coco_rle_counts names its source first: the JSON path, as every message here.
+    try {
+      return decompress_coco_rle_counts(j.get_ref<const std::string&>(), path);
+    } catch (const ParseError& e) {
+      throw InvalidArgument(e.what());
+    }
+  }
+  require(j.is_array(), path, "must be a compressed RLE string or an array of run lengths");
+  std::vector<std::uint32_t> counts;
+  counts.reserve(j.size());
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    counts.push_back(integer<std::uint32_t>(j[i], element_path(path, i), 0));
+  }
+  return counts;
+}
+
+inline Detection2d image_detection_from_json(const nlohmann::json& j, const std::string& path,
+                                             int image_height, int image_width) {
+  object(j, path);
+  Detection2d d;
+  d.box = box_from_json(field(j, "box", path), member_path(path, "box"));
+  d.score = finite_number(field(j, "score", path), member_path(path, "score"));
+  d.label = integer<int>(field(j, "label", path), member_path(path, "label"));
+  const std::string mask_path = member_path(path, "mask");
+  const auto& mask = object(field(j, "mask", path), mask_path);
+  const std::string size_path = member_path(mask_path, "size");
+  int height = 0;
+  int width = 0;
+  size_from_json(field(mask, "size", mask_path), size_path, height, width);
+  require(height == image_height && width == image_width, size_path,
+          "the mask is " + std::to_string(height) + " x " + std::to_string(width) +
+              " (h x w), the image_size " + std::to_string(image_height) + " x " +
+              std::to_string(image_width));
+  const std::string counts_path = member_path(mask_path, "counts");
+  const auto counts = rle_counts_from_json(field(mask, "counts", mask_path), counts_path);
+  try {
+    d.mask = mask_from_counts(height, width, counts, d.box);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(counts_path + ": " + e.what());
+  }
+  return d;
+}
+
+}  // namespace detail
+
+/// The detections in a parsed detections file; throws InvalidArgument naming the JSON path of the
+/// first field that is missing, of the wrong type or out of range (a box of negative size, a mask
+/// whose size differs from image_size or whose counts do not cover it exactly).
+inline ImageDetections image_detections_from_json(const nlohmann::json& j) {
+  detail::object(j, "");
+  ImageDetections out;
+  out.frame = detail::integer<std::int64_t>(detail::field(j, "frame", ""), "frame", 1);
+  detail::size_from_json(detail::field(j, "image_size", ""), "image_size", out.image_height,
+                         out.image_width);
+  const auto& list = detail::array(detail::field(j, "detections", ""), "detections");
+  out.detections.reserve(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    out.detections.push_back(detail::image_detection_from_json(
+        list[i], detail::element_path("detections", i), out.image_height, out.image_width));
+  }
+  return out;
+}
+
+/// Parses the text of a detections file; `file` names it in errors (ParseError).
+inline ImageDetections parse_image_detections_json(const std::string& text,
+                                                   const std::string& file) {
+  const nlohmann::json j = detail::parse_json_text(text, file);
+  return detail::parse_in_file(file, [&] { return image_detections_from_json(j); });
+}
+
+/// The detections file of frame `frame`, whose image is image_height × image_width. Throws
+/// InvalidArgument naming the detection when a box is not finite or of negative size, a score is
+/// not finite, or a mask's frame is not the image.
+inline nlohmann::ordered_json image_detections_to_json(std::int64_t frame, int image_height,
+                                                       int image_width,
+                                                       const std::vector<Detection2d>& detections) {
+  detail::require(frame >= 1, "frame", "must be >= 1, is " + std::to_string(frame));
+  detail::require(image_height >= 1 && image_width >= 1, "image_size", "must be >= 1 x 1");
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const Detection2d& d = detections[i];
+    const std::string path = detail::element_path("detections", i);
+    detail::check_box(d.box, path + ".box");
+    detail::require(std::isfinite(d.score), path + ".score", "must be a finite number");
+    detail::require(d.mask.frame_height() == image_height && d.mask.frame_width() == image_width,
+                    path + ".mask.size",
+                    "the mask's frame is " + std::to_string(d.mask.frame_height()) + " x " +
+                        std::to_string(d.mask.frame_width()) + " (h x w), the image " +
+                        std::to_string(image_height) + " x " + std::to_string(image_width));
+    list.push_back({{"box", {d.box.x, d.box.y, d.box.w, d.box.h}},
+                    {"score", d.score},
+                    {"label", d.label},
+                    {"mask",
+                     {{"size", {image_height, image_width}},
+                      {"counts", compress_coco_rle_counts(detail::region_rle_counts(d.mask))}}}});
+  }
+  return {{"frame", frame},
+          {"image_size", {image_height, image_width}},
+          {"detections", std::move(list)}};
+}
+
+/// The text of the detections file of `frame`: one detection per line.
+inline std::string image_detections_json_text(std::int64_t frame, int image_height, int image_width,
+                                              const std::vector<Detection2d>& detections) {
+  return detail::json_text(image_detections_to_json(frame, image_height, image_width, detections));
+}
+
+}  // namespace agrimot::io
