@@ -395,3 +395,42 @@ TEST_CASE("LiftCounts: frames add up", "[perception][lift]") {
   CHECK(total.outside_roi == 3);
   CHECK(total.out() == 11);
 }
+
+TEST_CASE("lift: a sphere fitted to evenly thinned points", "[perception][lift]") {
+  std::vector<Vector3d> pts;
+  for (int i = 0; i < 10; ++i) pts.emplace_back(i, 0, 0);
+  // Point k of 4 out of 10 is index floor(k · 10 / 4): 0, 2, 5, 7.
+  const std::vector<Vector3d> kept = agrimot::detail::evenly_thinned(pts, 4);
+  REQUIRE(kept.size() == 4);
+  CHECK(kept[0].x() == 0);
+  CHECK(kept[1].x() == 2);
+  CHECK(kept[2].x() == 5);
+  CHECK(kept[3].x() == 7);
+  CHECK(agrimot::detail::evenly_thinned(pts, 0).size() == 10);
+  CHECK(agrimot::detail::evenly_thinned(pts, 10).size() == 10);
+
+  // 22.5 px radius at 0.2 m on the 150 px focal length: about 1,600 points under the mask.
+  const Sphere s{Vector3d(0.01, 0.0, 0.2), 0.03};
+  const auto scene = render(Pinhole{}, {s}, 0);
+  const std::vector<Detection2d> in{detection(scene.masks[0])};
+  LiftConfig all = unbounded(LiftConfig::recommended());
+  all.max_fit_points = 0;
+  LiftConfig enough = all;
+  enough.max_fit_points = 100000;
+  LiftConfig thinned = all;
+  thinned.max_fit_points = 200;
+  const Isometry3d T = Isometry3d::Identity();
+  const LiftResult a = agrimot::lift(in, scene.cloud, T, all);
+  const LiftResult b = agrimot::lift(in, scene.cloud, T, enough);
+  const LiftResult c = agrimot::lift(in, scene.cloud, T, thinned);
+  REQUIRE(a.detections.size() == 1);
+  REQUIRE(b.detections.size() == 1);
+  REQUIRE(c.detections.size() == 1);
+  // A limit above the point count changes nothing; exact points thinned still give the sphere.
+  CHECK(b.detections[0].position.mean == a.detections[0].position.mean);
+  CHECK(b.detections[0].position.cov == a.detections[0].position.cov);
+  CHECK((c.detections[0].position.mean - s.center).norm() < 1e-9);
+  CHECK(c.detections[0].radius == Approx(0.03).margin(1e-9));
+  CHECK(c.detections[0].source == PositionSource::sphere);
+  CHECK(LiftConfig::paper().max_fit_points == 0);
+}

@@ -68,6 +68,10 @@ struct LiftConfig {
   /// Sphere fitting. Its RANSAC radius bounds are separate from radius_min and radius_max: when
   /// changing those, set fit = recommended_fit(new_min, new_max) too.
   SphereFitOptions fit = recommended_fit(0.01, 0.05);
+  /// The sphere is fitted to at most this many of a detection's points, taken evenly from all of
+  /// them (0: every point). A tomato close to the camera covers ten thousand pixels; a thousand
+  /// points fix its centre to well within the sensor noise at a tenth of the fitting time.
+  std::size_t max_fit_points = 1000;
   CovarianceModel covariance = CovarianceModel::sensor;
   /// Camera-frame covariance (m²) of every detection under CovarianceModel::fixed.
   Eigen::Matrix3d fixed_covariance = 0.01 * Eigen::Matrix3d::Identity();
@@ -103,6 +107,7 @@ struct LiftConfig {
   static LiftConfig paper() {
     LiftConfig c;
     c.fit = SphereFitOptions{};
+    c.max_fit_points = 0;
     c.covariance = CovarianceModel::fixed;
     c.centroid_offset_factor = 0;
     return c;
@@ -215,10 +220,23 @@ struct CameraPosition {
   PositionSource source;
 };
 
+/// Every point when there are at most `limit` (or limit is 0), else `limit` of them evenly
+/// spaced through the list, the first included.
+inline std::vector<Eigen::Vector3d> evenly_thinned(const std::vector<Eigen::Vector3d>& pts,
+                                                   std::size_t limit) {
+  if (limit == 0 || pts.size() <= limit) return pts;
+  std::vector<Eigen::Vector3d> kept;
+  kept.reserve(limit);
+  for (std::size_t k = 0; k < limit; ++k) kept.push_back(pts[k * pts.size() / limit]);
+  return kept;
+}
+
 /// Sphere centre when the fit is valid, else the (offset-corrected) centroid; with covariance.
 inline CameraPosition locate(const std::vector<Eigen::Vector3d>& pts, const LiftConfig& config) {
   const Eigen::Vector3d mean = mean_of_points(pts);
-  const SphereFit fit = fit_sphere(pts, config.fit);
+  const SphereFit fit = pts.size() > config.max_fit_points && config.max_fit_points > 0
+                            ? fit_sphere(evenly_thinned(pts, config.max_fit_points), config.fit)
+                            : fit_sphere(pts, config.fit);
   const bool fixed = config.covariance == CovarianceModel::fixed;
   if (plausible_sphere(fit, pts, mean, config)) {
     const Eigen::Matrix3d cov =
