@@ -12,3 +12,7 @@ endif()
 
 add_subdirectory(track)
 add_subdirectory(eval)
+if(AGRIMOT_WITH_SIM)
+  add_subdirectory(sim)
+  add_subdirectory(experiment)
+endif()

@@ -1,0 +1,301 @@
+// agrimot-experiment: the paper's experiment end to end (§2.5, Tables 1-3, Figures 7-8) on the
+// simulated greenhouse or on a dataset folder. Every plant is read and tracked before anything is
+// written; the results go to a staging folder that replaces --out only when it is complete.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <agrimot/experiment/experiment_report.hpp>
+#include <agrimot/experiment/run_plants.hpp>
+#include <agrimot/io/dataset.hpp>
+#include <agrimot/sim/simulated_sequence.hpp>
+
+#include "plant_files.hpp"
+#include "results_json.hpp"
+#include "results_markdown.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using agrimot_experiment::DataSettings;
+
+struct Options {
+  std::string dataset;
+  std::string out = "agrimot-results";
+  std::uint64_t seed = 1;
+  std::optional<int> plants;
+  int heights = 10;
+  int viewpoints = 10;
+  std::string detector = "calibrated";
+  unsigned threads = 0;
+  bool figures = true;
+};
+
+/// Progress on stderr: frames done over all plants, and plants finished.
+class Progress {
+ public:
+  Progress(std::size_t plants, std::size_t frames_per_plant)
+      : plants_(plants), total_(plants * frames_per_plant), tty_(::isatty(STDERR_FILENO) != 0) {}
+
+  void frame(std::size_t done, std::size_t total) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++frames_;
+    if (done == total) ++finished_;
+    if (tty_) {
+      std::cerr << "\ragrimot-experiment: plants " << finished_ << "/" << plants_ << ", frames "
+                << frames_ << "/" << total_ << std::flush;
+    } else if (done == total) {
+      std::cerr << "agrimot-experiment: plants " << finished_ << "/" << plants_ << " done\n";
+    }
+  }
+  void finish() const {
+    if (tty_) std::cerr << "\n";
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t plants_;
+  std::size_t total_;
+  bool tty_;
+  std::size_t frames_ = 0;
+  std::size_t finished_ = 0;
+};
+
+/// The plants to run: a source factory and their number.
+struct Plants {
+  std::size_t count = 0;
+  std::size_t frames_per_plant = 0;
+  agrimot::SourceFactory make;
+};
+
+agrimot::sim::SimulationConfig simulation(const Options& o, int plant) {
+  agrimot::sim::SimulationConfig c;
+  c.seed = o.seed;
+  c.plant = plant;
+  c.heights = o.heights;
+  c.viewpoints = o.viewpoints;
+  c.detector = o.detector == "oracle" ? agrimot::sim::DetectorMode::oracle
+                                      : agrimot::sim::DetectorMode::calibrated;
+  return c;
+}
+
+Plants simulated_plants(const Options& o) {
+  Plants p;
+  p.count = static_cast<std::size_t>(o.plants.value_or(7));
+  p.frames_per_plant = static_cast<std::size_t>(o.heights) * static_cast<std::size_t>(o.viewpoints);
+  p.make = [o](std::size_t i) -> std::unique_ptr<agrimot::SequenceSource> {
+    return std::make_unique<agrimot::sim::SimulatedSequence>(simulation(o, static_cast<int>(i)));
+  };
+  return p;
+}
+
+Plants dataset_plants(const Options& o) {
+  if (!fs::is_directory(o.dataset)) throw agrimot::ParseError(o.dataset, 0, "not a folder");
+  std::vector<std::string> folders = agrimot::io::list_sequence_folders(o.dataset);
+  if (folders.empty()) throw agrimot::ParseError(o.dataset, 0, "holds no sequence folder");
+  if (o.plants) {
+    if (static_cast<std::size_t>(*o.plants) > folders.size()) {
+      throw agrimot::ParseError(o.dataset, 0,
+                                "--plants " + std::to_string(*o.plants) + " but only " +
+                                    std::to_string(folders.size()) + " sequence folders");
+    }
+    folders.resize(static_cast<std::size_t>(*o.plants));
+  }
+  Plants p;
+  p.count = folders.size();
+  p.frames_per_plant = agrimot::io::SequenceFolder(folders.front()).sequence().frames.size();
+  p.make = [folders](std::size_t i) -> std::unique_ptr<agrimot::SequenceSource> {
+    return std::make_unique<agrimot::io::SequenceFolder>(folders[i]);
+  };
+  return p;
+}
+
+agrimot::ExperimentConfig experiment_config() {
+  agrimot::ExperimentConfig c;
+  c.voxel_size = 0.005;
+  return c;
+}
+
+/// Checks that --out can be replaced: absent, empty, or an earlier results folder.
+void check_out(const fs::path& out) {
+  if (!fs::exists(out)) return;
+  if (!fs::is_directory(out) || !(fs::is_empty(out) || fs::exists(out / "results.json"))) {
+    throw agrimot::ParseError(out.string(), 0,
+                              "exists and is not an agrimot-experiment results folder");
+  }
+}
+
+void write_results(const fs::path& dir, const agrimot::ExperimentConfig& config,
+                   const DataSettings& data, const std::vector<agrimot::PlantResult>& plants,
+                   const agrimot::ExperimentReport& report) {
+  for (std::size_t i = 0; i < plants.size(); ++i) {
+    agrimot_experiment::write_plant_files(dir, config, plants[i], i == 0);
+  }
+  const std::string source =
+      data.dataset.empty()
+          ? "Simulated greenhouse: " + std::to_string(data.plants) + " plants, seed " +
+                std::to_string(data.seed) + ", " + std::to_string(data.heights) +
+                " height steps, detector " + data.detector + "."
+          : "Dataset " + data.dataset + ": " + std::to_string(data.plants) + " plants.";
+  agrimot_experiment::write_text(dir / "results.md",
+                                 agrimot_experiment::results_markdown(config, report, source));
+  agrimot_experiment::write_text(
+      dir / "results.json", agrimot_experiment::results_json(config, data, report).dump(2) + "\n");
+}
+
+/// Moves the complete staging folder to `out`, replacing an earlier results folder.
+void publish(const fs::path& staging, const fs::path& out) {
+  if (fs::exists(out)) fs::remove_all(out);
+  fs::rename(staging, out);
+}
+
+/// The plotting script: next to the executable, else in the source tree.
+std::string plot_script() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = exe.parent_path() / "plot_results.py";
+    if (fs::exists(beside)) return beside.string();
+  }
+  return AGRIMOT_PLOT_SCRIPT;
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+/// The first Python that has matplotlib: python3 on the PATH, else Debian's.
+std::optional<std::string> python_with_matplotlib() {
+  for (const char* python : {"python3", "/usr/bin/python3"}) {
+    const std::string probe = std::string(python) + " -c 'import matplotlib' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return std::string(python);
+  }
+  return std::nullopt;
+}
+
+/// Draws the figures into `out`; false when the script failed.
+bool make_figures(const fs::path& out) {
+  const std::string script = plot_script();
+  const std::optional<std::string> python = python_with_matplotlib();
+  if (!python) {
+    std::cerr << "agrimot-experiment: figures skipped: install python3-matplotlib (apt-get install "
+                 "python3-matplotlib), then run: python3 "
+              << script << " " << out.string() << "\n";
+    return true;
+  }
+  const std::string command = *python + " " + quoted(script) + " " + quoted(out.string());
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "agrimot-experiment: the figure script failed: " << command << "\n";
+    return false;
+  }
+  return true;
+}
+
+void print_summary(const agrimot::ExperimentReport& report, const fs::path& out, double seconds) {
+  char line[256];
+  std::cerr << "\nTable 1 (detections, IoU 0.5, all frames):\n";
+  for (const auto& r : report.table1) {
+    std::snprintf(line, sizeof line, "  confidence %.1f: precision %.3f, recall %.3f\n",
+                  r.confidence, r.precision, r.recall);
+    std::cerr << line;
+  }
+  int last = 0;
+  for (const auto& r : report.table3) last = std::max(last, r.step);
+  std::cerr << "Table 3, whole sequence (height step " << last << "):\n"
+            << "  preset       conf n_init   MAPE    MPE   HOTA   DetA   AssA  LocErr(mm)\n";
+  for (const auto& r : report.table3) {
+    if (r.step != last) continue;
+    std::snprintf(line, sizeof line, "  %-12s %.1f  %d     %6.2f %6.2f %6.2f %6.2f %6.2f %7.1f\n",
+                  r.preset.c_str(), r.confidence, r.n_init, r.mape, r.mpe, r.hota, r.det_a, r.ass_a,
+                  r.localisation_error_mm);
+    std::cerr << line;
+  }
+  std::snprintf(line, sizeof line, "%.1f", seconds);
+  std::cerr << "Results in " << out.string() << "/: results.md, results.json, mot/, gt/, "
+            << "world_models/, ply/, figures/ (" << line << " s)\n";
+}
+
+int run(const Options& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out(o.out);
+  check_out(out);
+  const Plants plants = o.dataset.empty() ? simulated_plants(o) : dataset_plants(o);
+  const agrimot::ExperimentConfig config = experiment_config();
+  Progress progress(plants.count, plants.frames_per_plant);
+  const std::vector<agrimot::PlantResult> results = agrimot::run_plants(
+      plants.count, plants.make, config, o.threads,
+      [&](std::size_t, std::size_t done, std::size_t total) { progress.frame(done, total); });
+  progress.finish();
+  const agrimot::ExperimentReport report = agrimot::make_report(results, config);
+
+  DataSettings data;
+  data.dataset = o.dataset;
+  data.seed = o.seed;
+  data.plants = static_cast<int>(plants.count);
+  data.heights = o.heights;
+  data.viewpoints = o.viewpoints;
+  data.detector = o.detector;
+  const fs::path staging = out.string() + ".partial";
+  fs::remove_all(staging);
+  try {
+    write_results(staging, config, data, results, report);
+    publish(staging, out);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    throw;
+  }
+  const bool figures_ok = !o.figures || make_figures(out);
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  print_summary(report, out, elapsed.count());
+  return figures_ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"agrimot-experiment: the paper's experiment (Tables 1-3, Figures 7-8)"};
+  auto* dataset =
+      app.add_option("--dataset", o.dataset, "Dataset folder (one sequence folder per plant)");
+  app.add_option("--out", o.out, "Results folder (replaced)")->capture_default_str();
+  auto* seed =
+      app.add_option("--seed", o.seed, "Seed of the simulated greenhouse")->capture_default_str();
+  app.add_option("--plants", o.plants, "Plants (simulation: default 7; dataset: the first N)")
+      ->check(CLI::PositiveNumber);
+  auto* heights = app.add_option("--heights", o.heights, "Height steps of the simulated path")
+                      ->check(CLI::Range(1, 10))
+                      ->capture_default_str();
+  auto* viewpoints =
+      app.add_option("--viewpoints", o.viewpoints, "Viewpoints per height step (small runs)")
+          ->check(CLI::Range(2, 100))
+          ->capture_default_str();
+  auto* detector = app.add_option("--detector", o.detector, "Simulated detector")
+                       ->check(CLI::IsMember({"oracle", "calibrated"}))
+                       ->capture_default_str();
+  dataset->excludes(seed)->excludes(heights)->excludes(viewpoints)->excludes(detector);
+  app.add_option("--threads", o.threads, "Worker threads (0: one per hardware thread)")
+      ->capture_default_str();
+  app.add_flag("!--no-figures", o.figures, "Do not run the plotting script");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const agrimot::Error& e) {
+    std::cerr << "agrimot-experiment: " << e.what() << "\n";
+    return 2;
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "agrimot-experiment: " << e.what() << "\n";
+    return 2;
+  }
+}

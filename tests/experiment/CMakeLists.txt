@@ -1,0 +1,25 @@
+# The paper's experiment: its pieces, the pipeline end to end on the simulated greenhouse, and the
+# agrimot-experiment / agrimot-sim tools.
+find_package(Threads REQUIRED)
+agrimot_add_test(agrimot_experiment_tests
+  SOURCES
+    fruit_matching_test.cpp
+    voxel_cloud_test.cpp
+    oracle_run_test.cpp
+    noisy_run_test.cpp
+  LIBS agrimot::sim Threads::Threads)
+
+find_package(CLI11 CONFIG QUIET)
+if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO AND AGRIMOT_WITH_SIM)
+  agrimot_add_test(agrimot_experiment_cli_tests SOURCES agrimot_experiment_cli_test.cpp
+    LIBS agrimot::io)
+  target_compile_definitions(agrimot_experiment_cli_tests PRIVATE
+    AGRIMOT_EXPERIMENT_EXE="$<TARGET_FILE:agrimot-experiment>"
+    AGRIMOT_SIM_EXE="$<TARGET_FILE:agrimot-sim>")
+  add_dependencies(agrimot_experiment_cli_tests agrimot-experiment agrimot-sim)
+endif()
+# The end-to-end cases render and fit whole frames: optimised in Debug builds too, so that they
+# take seconds rather than many minutes.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(agrimot_experiment_tests PRIVATE $<$<CONFIG:Debug>:-O2>)
+endif()
