@@ -47,32 +47,35 @@ struct DetectorConfig {
   double detect_range = 0.5;
   double range_falloff = 6;
   /// Score of a detected tomato: score_max − score_occlusion · (1 − visible fraction) −
-  /// score_height · level + N(0, score_sigma²), at most 0.999.
-  double score_max = 0.97;
+  /// score_height · level − score_bleed (when its mask bleeds, below) + N(0, score_sigma²), at
+  /// most 0.999: the network is less sure of a tomato whose outline it gets wrong.
+  double score_max = 0.995;
   double score_occlusion = 0.25;
   double score_height = 0.1;
+  double score_bleed = 0.05;
   double score_sigma = 0.07;
   /// Detections scoring below this are not reported (as Mask R-CNN's own lowest threshold).
   double score_floor = 0.3;
   /// A mask bleeds over the visible edge with probability bleed_bottom at the first level to
   /// bleed_top at the last: it grows by 1 … dilate_max pixels onto what lies around the tomato,
   /// each grown pixel kept with probability edge_keep.
-  double bleed_bottom = 0.36;
-  double bleed_top = 0.5;
+  double bleed_bottom = 0.41;
+  double bleed_top = 0.48;
   int dilate_max = 2;
   double edge_keep = 0.5;
-  /// False positives per frame (expected number) on leaves and on parts of the image without
-  /// depth, each from its _bottom value at the first level to its _top value at the last: discs
-  /// of radius [false_radius_min, false_radius_max] pixels scored uniformly in
-  /// [false_score_min, false_score_max].
-  double false_on_leaves_bottom = 0.3;
-  double false_on_leaves_top = 0.6;
-  double false_on_background_bottom = 0.27;
-  double false_on_background_top = 0.38;
+  /// False positives (expected numbers) on leaves, per frame, and on parts of the image without
+  /// depth, per detected tomato (a busier view draws more), each from its _bottom value at the
+  /// first level to its _top value at the last: discs of radius [false_radius_min,
+  /// false_radius_max] pixels scored evenly over [false_score_min, false_score_max]. Counts and
+  /// scores are spread evenly over the frames of a height step (see FrameStratum).
+  double false_on_leaves_bottom = 0.25;
+  double false_on_leaves_top = 0.5;
+  double false_on_background_bottom = 0.04;
+  double false_on_background_top = 0.07;
   double false_radius_min = 6;
   double false_radius_max = 25;
   double false_score_min = 0.3;
-  double false_score_max = 0.9;
+  double false_score_max = 0.95;
 
   void check() const {
     const bool ok = min_pixels >= 1 && small_pixels >= 1 && detect_range > 0 &&
@@ -86,7 +89,24 @@ struct DetectorConfig {
   }
 };
 
+/// Where a frame lies within its height step. The calibrated detector spreads its false positives
+/// over the viewpoints of a step and over the plants by a stratified schedule, so that each step
+/// gets close to the expected number, with evenly spread scores: the paper's per-step rates
+/// (Table 2) then hold step by step instead of only on average.
+struct FrameStratum {
+  std::uint64_t step_seed = 0;  ///< the same for every frame of one height step, on every plant
+  /// This frame's place among the frames of its step on all plants: plant · viewpoints per step +
+  /// viewpoint.
+  int slot = 0;
+};
+
 namespace detail {
+
+/// The golden ratio's fractional part: i · kGolden mod 1 spreads any run of i evenly over [0, 1).
+constexpr double kGolden = 0.6180339887498949;
+
+/// x mod 1.
+inline double fraction(double x) { return x - std::floor(x); }
 
 /// The tight box of a mask's true pixels (x = first column, y = first row, w, h).
 inline Boxd mask_box(const Mask& m) {
@@ -144,8 +164,8 @@ inline Mask bleeding_mask(const RenderedView& view, const VisibleFruit& v, int g
 /// A false positive around (row, col): the pixels of a disc where `where` holds; an empty
 /// detection when fewer than min_pixels of them do.
 template <class Where>
-Detection2d false_detection(const RenderedView& view, int row, int col, const DetectorConfig& c,
-                            Random& rng, const Where& where) {
+Detection2d false_detection(const RenderedView& view, int row, int col, double score,
+                            const DetectorConfig& c, Random& rng, const Where& where) {
   const double r = rng.uniform(c.false_radius_min, c.false_radius_max);
   const int ir = static_cast<int>(std::ceil(r));
   const int col0 = std::max(0, col - ir);
@@ -160,26 +180,36 @@ Detection2d false_detection(const RenderedView& view, int row, int col, const De
     }
   }
   Detection2d d;
-  d.score = rng.uniform(c.false_score_min, c.false_score_max);
+  d.score = score;
   if (static_cast<int>(mask.count()) < c.min_pixels) return d;
   d.box = mask_box(mask);
   d.mask = std::move(mask);
   return d;
 }
 
-/// About `expected` false positives (a random count with that mean) on pixels where `where`
-/// holds: each is centred on such a pixel and covers such pixels only.
+/// About `expected` false positives in `stratum`'s frame on pixels where `where` holds. With
+/// u = (φ + slot·γ) mod 1 (φ drawn once per step, from `kind`; γ is kGolden), there are ⌊expected +
+/// u⌋ of them and the j-th scores at (expected + u − 1 − j) / expected of the score range. u is
+/// spread evenly over a step's frames, and so, at every threshold, is the number of false positives
+/// scoring above it. Each is centred on such a pixel and covers at least min_pixels such pixels and
+/// no others (up to 50 random tries).
 template <class Where>
-void add_false_detections(const RenderedView& view, double expected, const DetectorConfig& c,
-                          Random& rng, const Where& where, std::vector<Detection2d>& out) {
-  const int n = static_cast<int>(std::floor(expected + rng.uniform()));
-  for (int k = 0; k < n; ++k) {
-    for (int attempt = 0; attempt < 20; ++attempt) {
+void add_false_detections(const RenderedView& view, double expected, const FrameStratum& stratum,
+                          std::uint64_t kind, const DetectorConfig& c, Random& rng,
+                          const Where& where, std::vector<Detection2d>& out) {
+  Random step_rng(derive_seed({stratum.step_seed, kind}));
+  const double u = fraction(step_rng.uniform() + stratum.slot * kGolden);
+  const auto n = static_cast<int>(std::floor(expected + u));
+  for (int j = 0; j < n; ++j) {
+    const double place = (expected + u - 1 - j) / expected;
+    const double score = c.false_score_min + (c.false_score_max - c.false_score_min) * place;
+    for (int attempt = 0; attempt < 50; ++attempt) {
       const int row = rng.uniform_int(0, view.height - 1);
       const int col = rng.uniform_int(0, view.width - 1);
       if (!where(row, col)) continue;
-      Detection2d d = false_detection(view, row, col, c, rng, where);
-      if (d.mask.frame_width() > 0) out.push_back(std::move(d));
+      Detection2d d = false_detection(view, row, col, score, c, rng, where);
+      if (d.mask.frame_width() == 0) continue;
+      out.push_back(std::move(d));
       break;
     }
   }
@@ -205,18 +235,22 @@ inline std::vector<Detection2d> detect_oracle(const RenderedView& view,
 }
 
 /// The calibrated detector on one view of `scene` from `camera` (its centre, robot frame) at path
-/// `level` ∈ [0, 1]; `cloud` tells where the image has no depth (for false positives on the
-/// background).
+/// `level` ∈ [0, 1], frame `stratum` of its height step; `cloud` tells where the image has no
+/// depth (for false positives on the background). Which masks bleed follows a golden-ratio
+/// sequence over the frame's tomatoes from a random start, so that a frame's share of bled masks
+/// is close to its expectation.
 inline std::vector<Detection2d> detect_calibrated(const Scene& scene, const RenderedView& view,
                                                   const std::vector<VisibleFruit>& visible,
                                                   const PointCloud<float>& cloud,
                                                   const Eigen::Vector3d& camera, double level,
+                                                  const FrameStratum& stratum,
                                                   const DetectorConfig& c, detail::Random& rng) {
   c.check();
   const auto at_level = [level](double bottom, double top) {
     return bottom + level * (top - bottom);
   };
   std::vector<Detection2d> out;
+  double bleed_draw = rng.uniform();
   for (const VisibleFruit& v : visible) {
     if (v.pixels < c.min_pixels) continue;
     const int silhouette = std::max(view.silhouette[v.fruit], v.pixels);
@@ -226,9 +260,11 @@ inline std::vector<Detection2d> detect_calibrated(const Scene& scene, const Rend
     const double far = 1 / (1 + std::pow(distance / c.detect_range, c.range_falloff));
     const double p =
         (c.detect_max - c.detect_occlusion * hidden - c.detect_height * level) * small * far;
-    const double score = std::min(0.999, c.score_max - c.score_occlusion * hidden -
-                                             c.score_height * level + c.score_sigma * rng.normal());
-    const bool bleeds = rng.bernoulli(at_level(c.bleed_bottom, c.bleed_top));
+    bleed_draw = detail::fraction(bleed_draw + detail::kGolden);
+    const bool bleeds = bleed_draw < at_level(c.bleed_bottom, c.bleed_top);
+    const double score =
+        std::min(0.999, c.score_max - c.score_occlusion * hidden - c.score_height * level -
+                            (bleeds ? c.score_bleed : 0.0) + c.score_sigma * rng.normal());
     const int grow = bleeds ? rng.uniform_int(1, c.dilate_max) : 0;
     if (!rng.bernoulli(p) || score < c.score_floor) continue;
     Detection2d d;
@@ -238,13 +274,15 @@ inline std::vector<Detection2d> detect_calibrated(const Scene& scene, const Rend
     out.push_back(std::move(d));
   }
   const double leaves = at_level(c.false_on_leaves_bottom, c.false_on_leaves_top);
-  const double background = at_level(c.false_on_background_bottom, c.false_on_background_top);
+  const double background = static_cast<double>(out.size()) *
+                            at_level(c.false_on_background_bottom, c.false_on_background_top);
   detail::add_false_detections(
-      view, leaves, c, rng,
+      view, leaves, stratum, 1, c, rng,
       [&](int row, int col) { return view.label[view.index(row, col)] == label_of(Surface::leaf); },
       out);
   detail::add_false_detections(
-      view, background, c, rng, [&](int row, int col) { return !cloud.valid(row, col); }, out);
+      view, background, stratum, 2, c, rng,
+      [&](int row, int col) { return !cloud.valid(row, col); }, out);
   return out;
 }
 

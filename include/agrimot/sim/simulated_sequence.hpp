@@ -113,9 +113,13 @@ class SimulatedSequence : public SequenceSource {
     record.cloud =
         noisy_cloud(view, config_.camera, config_.max_range, config_.sensor, level, sensor_rng);
     detail::Random detector_rng(stream(k, 2));
+    const FrameStratum stratum{
+        detail::derive_seed({config_.seed, static_cast<std::uint64_t>(f.height_step), 3}),
+        config_.plant * config_.viewpoints +
+            static_cast<int>(k % static_cast<std::size_t>(config_.viewpoints))};
     record.detections =
         detect_calibrated(greenhouse_.scene, view, visible, record.cloud, f.T_rob_cam.translation(),
-                          level, config_.detector_model, detector_rng);
+                          level, stratum, config_.detector_model, detector_rng);
     return record;
   }
 
