@@ -49,3 +49,16 @@ elseif(MSVC)
   target_compile_options(agrimot_warnings INTERFACE
     /W4 /permissive- $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:/WX>)
 endif()
+
+# agrimot_optimize_in_debug(<target>): for the project's compute-bound executables (rendering and
+# sphere fits over whole frames), which would take minutes at -O0. Debug builds compile them with
+# AGRIMOT_DEBUG_OPTIMIZE_FLAGS: -O2 and line tables only by default; the sanitizer preset uses -O1,
+# which compiles several times faster under instrumentation.
+set(AGRIMOT_DEBUG_OPTIMIZE_FLAGS "-O2;-g1" CACHE STRING
+    "Compile options of the optimised-in-Debug executables (GCC and Clang)")
+function(agrimot_optimize_in_debug target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE
+      "$<$<CONFIG:Debug>:${AGRIMOT_DEBUG_OPTIMIZE_FLAGS}>")
+  endif()
+endfunction()

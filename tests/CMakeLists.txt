@@ -4,22 +4,47 @@ if(NOT Catch2_FOUND)
 endif()
 include(Catch)
 
-add_library(agrimot_catch_main OBJECT catch_main.cpp)
-target_link_libraries(agrimot_catch_main PUBLIC Catch2::Catch2)
-
 option(AGRIMOT_PRECOMPILE_HEADERS "Precompile Catch2 and Eigen for the tests (off for clang-tidy)" ON)
 set(AGRIMOT_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>])
-# One Catch2 executable whose test cases ctest discovers one by one.
+# What every test translation unit is compiled with.
+add_library(agrimot_test_options INTERFACE)
+target_link_libraries(agrimot_test_options INTERFACE Catch2::Catch2 agrimot::agrimot agrimot_warnings)
+target_compile_definitions(agrimot_test_options INTERFACE
+  AGRIMOT_TEST_DATA_DIR="${AGRIMOT_TEST_DATA_DIR}")
+
+# Catch2's test runner, compiled once (without the precompiled header, which would hide
+# CATCH_CONFIG_MAIN from catch.hpp).
+add_library(agrimot_catch_main OBJECT catch_main.cpp)
+target_link_libraries(agrimot_catch_main PUBLIC agrimot_test_options)
+
+# Catch2 and Eigen dominate compile time: precompiled once, in an otherwise empty target, for the
+# test executables built at -O0 (those optimised in Debug builds precompile their own, since a
+# precompiled header holds the optimisation level).
+if(AGRIMOT_PRECOMPILE_HEADERS)
+  file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp"
+       CONTENT "// Holds the tests' precompiled header.\n")
+  add_library(agrimot_test_pch OBJECT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp")
+  target_link_libraries(agrimot_test_pch PRIVATE agrimot_test_options)
+  target_precompile_headers(agrimot_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+endif()
+
+# agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>] [OPTIMIZED])
+# One Catch2 executable whose test cases ctest discovers one by one. OPTIMIZED: compute-bound
+# tests (whole frames rendered and fitted), see agrimot_optimize_in_debug.
 function(agrimot_add_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${arg_SOURCES} $<TARGET_OBJECTS:agrimot_catch_main>)
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 agrimot::agrimot ${arg_LIBS} agrimot_warnings)
-  target_compile_definitions(${name} PRIVATE AGRIMOT_TEST_DATA_DIR="${AGRIMOT_TEST_DATA_DIR}")
-  # Catch2 and Eigen dominate compile time; parse them once per test executable.
-  if(AGRIMOT_PRECOMPILE_HEADERS)
-    target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+  cmake_parse_arguments(arg "OPTIMIZED" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE agrimot_catch_main agrimot_test_options ${arg_LIBS})
+  # The headers are instantiated once per executable, not once per source file.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  if(arg_OPTIMIZED)
+    agrimot_optimize_in_debug(${name})
+    if(AGRIMOT_PRECOMPILE_HEADERS)
+      target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+    endif()
+  elseif(AGRIMOT_PRECOMPILE_HEADERS)
+    target_precompile_headers(${name} REUSE_FROM agrimot_test_pch)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()

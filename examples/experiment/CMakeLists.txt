@@ -12,6 +12,4 @@ add_custom_command(TARGET agrimot-experiment POST_BUILD
   VERBATIM)
 # A run is compute-bound (rendering, sphere fits): optimised in Debug builds too, so that a small
 # run, and the tool tests, take seconds rather than minutes.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(agrimot-experiment PRIVATE $<$<CONFIG:Debug>:-O2>)
-endif()
+agrimot_optimize_in_debug(agrimot-experiment)

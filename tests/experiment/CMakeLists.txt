@@ -7,7 +7,8 @@ agrimot_add_test(agrimot_experiment_tests
     voxel_cloud_test.cpp
     oracle_run_test.cpp
     noisy_run_test.cpp
-  LIBS agrimot::sim Threads::Threads)
+  LIBS agrimot::sim Threads::Threads
+  OPTIMIZED)
 
 find_package(CLI11 CONFIG QUIET)
 if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO AND AGRIMOT_WITH_SIM)
@@ -20,6 +21,3 @@ if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO AND AGRIMOT_WITH_S
 endif()
 # The end-to-end cases render and fit whole frames: optimised in Debug builds too, so that they
 # take seconds rather than many minutes.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(agrimot_experiment_tests PRIVATE $<$<CONFIG:Debug>:-O2>)
-endif()

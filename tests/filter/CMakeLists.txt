@@ -5,7 +5,4 @@ agrimot_add_test(agrimot_filter_tests
 # type: at -O0 Eigen's fixed-size arithmetic is ~100 times slower and the test would take minutes.
 # (In one executable with the other filter tests, the linker may keep their -O0 copies of the
 # shared template code.)
-agrimot_add_test(agrimot_filter_stability_tests SOURCES kalman_stability_test.cpp)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(agrimot_filter_stability_tests PRIVATE -O2)
-endif()
+agrimot_add_test(agrimot_filter_stability_tests SOURCES kalman_stability_test.cpp OPTIMIZED)

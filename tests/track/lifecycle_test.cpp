@@ -16,13 +16,13 @@ agrimot::Tracker3d make_tracker(int n_init) {
   return agrimot::Tracker3d(config);
 }
 
-const auto fruit = detection_at(0.0, 0.6, 1.0, 1e-4);
+const auto the_fruit = detection_at(0.0, 0.6, 1.0, 1e-4);
 
 }  // namespace
 
 TEST_CASE("n_init = 0 confirms a track at birth") {
   auto tracker = make_tracker(0);
-  const auto result = tracker.step({fruit}, 0.0);
+  const auto result = tracker.step({the_fruit}, 0.0);
   REQUIRE(result.births.size() == 1);
   REQUIRE(tracker.tracks().size() == 1);
   CHECK(tracker.tracks()[0].status() == TrackStatus::confirmed);
@@ -33,7 +33,7 @@ TEST_CASE("n_init = 0 confirms a track at birth") {
 TEST_CASE("a detection seen once disappears when n_init >= 1") {
   for (int n_init : {1, 3}) {
     auto tracker = make_tracker(n_init);
-    tracker.step({fruit}, 0.0);
+    tracker.step({the_fruit}, 0.0);
     REQUIRE(tracker.tracks().size() == 1);
     CHECK(tracker.tracks()[0].status() == TrackStatus::tentative);
     const auto result = tracker.step({}, 1.0);
@@ -44,8 +44,8 @@ TEST_CASE("a detection seen once disappears when n_init >= 1") {
 
 TEST_CASE("a fruit seen on two consecutive frames is confirmed with n_init = 1") {
   auto tracker = make_tracker(1);
-  tracker.step({fruit}, 0.0);
-  tracker.step({fruit}, 1.0);
+  tracker.step({the_fruit}, 0.0);
+  tracker.step({the_fruit}, 1.0);
   REQUIRE(tracker.tracks().size() == 1);
   CHECK(tracker.tracks()[0].status() == TrackStatus::confirmed);
   CHECK(tracker.tracks()[0].hits() == 2);
@@ -55,31 +55,31 @@ TEST_CASE("a fruit seen on two consecutive frames is confirmed with n_init = 1")
 TEST_CASE("n_init = 3 needs three further consecutive associations") {
   auto tracker = make_tracker(3);
   for (int frame = 0; frame < 3; ++frame) {
-    tracker.step({fruit}, frame);
+    tracker.step({the_fruit}, frame);
     REQUIRE(tracker.tracks().size() == 1);
     CHECK(tracker.tracks()[0].status() == TrackStatus::tentative);
   }
-  tracker.step({fruit}, 3.0);
+  tracker.step({the_fruit}, 3.0);
   CHECK(tracker.tracks()[0].status() == TrackStatus::confirmed);
   CHECK(tracker.tracks()[0].consecutive_hits() == 4);
 }
 
 TEST_CASE("a tentative track that misses one frame is removed even after several hits") {
   auto tracker = make_tracker(3);
-  tracker.step({fruit}, 0.0);
-  tracker.step({fruit}, 1.0);
+  tracker.step({the_fruit}, 0.0);
+  tracker.step({the_fruit}, 1.0);
   tracker.step({}, 2.0);
   CHECK(tracker.tracks().empty());
   // The fruit seen again starts a new track with a new id.
-  tracker.step({fruit}, 3.0);
+  tracker.step({the_fruit}, 3.0);
   REQUIRE(tracker.tracks().size() == 1);
   CHECK(tracker.tracks()[0].id() == 2);
 }
 
 TEST_CASE("under paper a confirmed track survives 100 frames of misses") {
   auto tracker = make_tracker(1);
-  tracker.step({fruit}, 0.0);
-  tracker.step({fruit}, 1.0);
+  tracker.step({the_fruit}, 0.0);
+  tracker.step({the_fruit}, 1.0);
   for (int frame = 2; frame < 102; ++frame) {
     const auto result = tracker.step({}, frame);
     CHECK(result.removals.empty());
@@ -92,7 +92,7 @@ TEST_CASE("under paper a confirmed track survives 100 frames of misses") {
   CHECK(track.age() == 101);
   CHECK(track.last_frame() == 2);
   // Constant position: the mean stays, the variance grows by q on each of the 100 missed steps.
-  CHECK(track.position().mean.isApprox(fruit.position.mean, 1e-15));
+  CHECK(track.position().mean.isApprox(the_fruit.position.mean, 1e-15));
   const double fused = 1.0 / (1.0 / 1e-4 + 1.0 / (1e-4 + 1e-3));  // two updates, one predict
   CHECK(track.position().cov(0, 0) == Approx(fused + 100 * 1e-3).epsilon(1e-12));
 }
@@ -102,7 +102,7 @@ TEST_CASE("max_misses deletes a confirmed track after that many consecutive miss
   config.n_init = 0;
   config.max_misses = 5;
   agrimot::Tracker3d tracker(config);
-  tracker.step({fruit}, 0.0);
+  tracker.step({the_fruit}, 0.0);
   for (int frame = 1; frame <= 5; ++frame) {
     tracker.step({}, frame);
     REQUIRE(tracker.tracks().size() == 1);
@@ -114,8 +114,8 @@ TEST_CASE("max_misses deletes a confirmed track after that many consecutive miss
 
 TEST_CASE("an association takes over the detection's label, box and score") {
   auto tracker = make_tracker(0);
-  tracker.step({fruit}, 0.0);
-  auto moved = fruit;
+  tracker.step({the_fruit}, 0.0);
+  auto moved = the_fruit;
   moved.box = {50, 60, 70, 80};
   moved.score = 0.55;
   tracker.step({moved}, 1.0);
@@ -127,7 +127,7 @@ TEST_CASE("an association takes over the detection's label, box and score") {
 
 TEST_CASE("ids are stable and increasing; removed ids are not reused") {
   auto tracker = make_tracker(0);
-  tracker.step({fruit, detection_at(1.0, 0.6, 1.0, 1e-4)}, 0.0);
+  tracker.step({the_fruit, detection_at(1.0, 0.6, 1.0, 1e-4)}, 0.0);
   tracker.step({detection_at(2.0, 0.6, 1.0, 1e-4)}, 1.0);
   std::vector<agrimot::TrackId> ids;
   for (const auto& t : tracker.tracks()) ids.push_back(t.id());
