@@ -23,6 +23,7 @@
 #include <agrimot/io/dataset.hpp>
 #include <agrimot/sim/simulated_sequence.hpp>
 
+#include "../common/simulation_options.hpp"
 #include "plant_files.hpp"
 #include "results_json.hpp"
 #include "results_markdown.hpp"
@@ -35,11 +36,8 @@ using agrimot_experiment::DataSettings;
 struct Options {
   std::string dataset;
   std::string out = "agrimot-results";
-  std::uint64_t seed = 1;
   std::optional<int> plants;
-  int heights = 10;
-  int viewpoints = 10;
-  std::string detector = "calibrated";
+  agrimot_tools::SimulationOptions sim;
   unsigned threads = 0;
   bool figures = true;
 };
@@ -81,23 +79,13 @@ struct Plants {
   agrimot::SourceFactory make;
 };
 
-agrimot::sim::SimulationConfig simulation(const Options& o, int plant) {
-  agrimot::sim::SimulationConfig c;
-  c.seed = o.seed;
-  c.plant = plant;
-  c.heights = o.heights;
-  c.viewpoints = o.viewpoints;
-  c.detector = o.detector == "oracle" ? agrimot::sim::DetectorMode::oracle
-                                      : agrimot::sim::DetectorMode::calibrated;
-  return c;
-}
-
 Plants simulated_plants(const Options& o) {
   Plants p;
   p.count = static_cast<std::size_t>(o.plants.value_or(7));
-  p.frames_per_plant = static_cast<std::size_t>(o.heights) * static_cast<std::size_t>(o.viewpoints);
+  p.frames_per_plant =
+      static_cast<std::size_t>(o.sim.heights) * static_cast<std::size_t>(o.sim.viewpoints);
   p.make = [o](std::size_t i) -> std::unique_ptr<agrimot::SequenceSource> {
-    return std::make_unique<agrimot::sim::SimulatedSequence>(simulation(o, static_cast<int>(i)));
+    return std::make_unique<agrimot::sim::SimulatedSequence>(o.sim.config(static_cast<int>(i)));
   };
   return p;
 }
@@ -241,11 +229,11 @@ int run(const Options& o) {
 
   DataSettings data;
   data.dataset = o.dataset;
-  data.seed = o.seed;
+  data.seed = o.sim.seed;
   data.plants = static_cast<int>(plants.count);
-  data.heights = o.heights;
-  data.viewpoints = o.viewpoints;
-  data.detector = o.detector;
+  data.heights = o.sim.heights;
+  data.viewpoints = o.sim.viewpoints;
+  data.detector = o.sim.detector;
   const fs::path staging = out.string() + ".partial";
   fs::remove_all(staging);
   try {
@@ -270,21 +258,9 @@ int main(int argc, char** argv) {
   auto* dataset =
       app.add_option("--dataset", o.dataset, "Dataset folder (one sequence folder per plant)");
   app.add_option("--out", o.out, "Results folder (replaced)")->capture_default_str();
-  auto* seed =
-      app.add_option("--seed", o.seed, "Seed of the simulated greenhouse")->capture_default_str();
   app.add_option("--plants", o.plants, "Plants (simulation: default 7; dataset: the first N)")
       ->check(CLI::PositiveNumber);
-  auto* heights = app.add_option("--heights", o.heights, "Height steps of the simulated path")
-                      ->check(CLI::Range(1, 10))
-                      ->capture_default_str();
-  auto* viewpoints =
-      app.add_option("--viewpoints", o.viewpoints, "Viewpoints per height step (small runs)")
-          ->check(CLI::Range(2, 100))
-          ->capture_default_str();
-  auto* detector = app.add_option("--detector", o.detector, "Simulated detector")
-                       ->check(CLI::IsMember({"oracle", "calibrated"}))
-                       ->capture_default_str();
-  dataset->excludes(seed)->excludes(heights)->excludes(viewpoints)->excludes(detector);
+  for (CLI::Option* sim : o.sim.add_to(app)) dataset->excludes(sim);
   app.add_option("--threads", o.threads, "Worker threads (0: one per hardware thread)")
       ->capture_default_str();
   app.add_flag("!--no-figures", o.figures, "Do not run the plotting script");

@@ -10,6 +10,8 @@
 #include <agrimot/io/dataset.hpp>
 #include <agrimot/sim/simulated_sequence.hpp>
 
+#include "../common/simulation_options.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -17,10 +19,7 @@ namespace fs = std::filesystem;
 struct Options {
   std::string out;
   int plants = 7;
-  std::uint64_t seed = 1;
-  int heights = 10;
-  int viewpoints = 10;
-  std::string detector = "calibrated";
+  agrimot_tools::SimulationOptions sim;
 };
 
 void run(const Options& o) {
@@ -30,14 +29,7 @@ void run(const Options& o) {
   fs::remove_all(staging);
   try {
     for (int plant = 0; plant < o.plants; ++plant) {
-      agrimot::sim::SimulationConfig c;
-      c.seed = o.seed;
-      c.plant = plant;
-      c.heights = o.heights;
-      c.viewpoints = o.viewpoints;
-      c.detector = o.detector == "oracle" ? agrimot::sim::DetectorMode::oracle
-                                          : agrimot::sim::DetectorMode::calibrated;
-      const agrimot::sim::SimulatedSequence sequence(c);
+      const agrimot::sim::SimulatedSequence sequence(o.sim.config(plant));
       agrimot::io::write_sequence_folder((staging / sequence.sequence().name).string(), sequence);
       std::cerr << "agrimot-sim: plant " << plant + 1 << "/" << o.plants << " written\n";
     }
@@ -56,16 +48,7 @@ int main(int argc, char** argv) {
   CLI::App app{"agrimot-sim: writes the simulated greenhouse as a dataset folder"};
   app.add_option("--out", o.out, "Dataset folder to create")->required();
   app.add_option("--plants", o.plants, "Plants")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--seed", o.seed, "Seed of the greenhouse")->capture_default_str();
-  app.add_option("--heights", o.heights, "Height steps of the camera path")
-      ->check(CLI::Range(1, 10))
-      ->capture_default_str();
-  app.add_option("--viewpoints", o.viewpoints, "Viewpoints per height step")
-      ->check(CLI::Range(2, 100))
-      ->capture_default_str();
-  app.add_option("--detector", o.detector, "Simulated detector")
-      ->check(CLI::IsMember({"oracle", "calibrated"}))
-      ->capture_default_str();
+  o.sim.add_to(app);
   CLI11_PARSE(app, argc, argv);
   try {
     run(o);
