@@ -10,7 +10,9 @@ namespace agrimot {
 /// The lower-triangular factor L of a symmetric positive definite n × n matrix (n fixed and
 /// small: 3 for a position covariance), and solves with it. Only the lower triangle of A is read.
 /// The loops have compile-time bounds and unroll; Eigen::LLT runs its general loop and also
-/// computes an L1 norm for a condition estimate, several times the work at this size.
+/// computes an L1 norm for a condition estimate, several times the work at this size. The
+/// reciprocals of the diagonal are kept, so that every solve multiplies: a division has four
+/// times a multiplication's latency and the substitutions chain them.
 template <class Scalar, int n>
 class SmallCholesky {
  public:
@@ -26,10 +28,11 @@ class SmallCholesky {
       for (int p = 0; p < j; ++p) pivot -= L_(j, p) * L_(j, p);
       if (!(pivot > 0 && std::isfinite(pivot))) return;
       L_(j, j) = std::sqrt(pivot);
+      inverse_diagonal_(j) = Scalar(1) / L_(j, j);
       for (int i = j + 1; i < n; ++i) {
         Scalar v = A(i, j);
         for (int p = 0; p < j; ++p) v -= L_(i, p) * L_(j, p);
-        L_(i, j) = v / L_(j, j);
+        L_(i, j) = v * inverse_diagonal_(j);
       }
     }
     ok_ = true;
@@ -46,7 +49,7 @@ class SmallCholesky {
     for (int i = 0; i < n; ++i) {
       Scalar v = b(i);
       for (int p = 0; p < i; ++p) v -= L_(i, p) * w(p);
-      w(i) = v / L_(i, i);
+      w(i) = v * inverse_diagonal_(i);
     }
     return w;
   }
@@ -59,13 +62,14 @@ class SmallCholesky {
       for (int i = n - 1; i >= 0; --i) {
         Scalar v = B(i, c);
         for (int p = i + 1; p < n; ++p) v -= L_(p, i) * B(p, c);
-        B(i, c) = v / L_(i, i);
+        B(i, c) = v * inverse_diagonal_(i);
       }
     }
   }
 
  private:
   Matrix L_;
+  Vector inverse_diagonal_;  ///< 1 / L(i, i)
   bool ok_ = false;
 };
 

@@ -37,6 +37,7 @@ class GatedAssignment {
     pairs_.clear();
     key_.clear();
     row_match_.clear();
+    rows_sorted_ = false;
     assign_with_room(col_match_, static_cast<std::size_t>(cols), -1);
   }
 
@@ -47,7 +48,14 @@ class GatedAssignment {
     return rows_++;
   }
   /// A gated pair; each (row, col) at most once.
-  void add(int row, int col, Scalar cost) { pairs_.push_back({row, col, cost}); }
+  void add(int row, int col, Scalar cost) {
+    // Stored member by member: a Pair built whole and copied in is read back as one 16-byte
+    // load from three smaller stores, which the store buffer cannot forward.
+    Pair& p = pairs_.emplace_back();
+    p.row = row;
+    p.col = col;
+    p.cost = cost;
+  }
 
   int rows() const { return rows_; }
 
@@ -88,57 +96,84 @@ class GatedAssignment {
     return x;
   }
 
-  /// Components of the active pairs over the nodes rows (0 .. rows-1) and columns (rows ..), with
-  /// each component's nodes and pairs in flat arrays (counting sort by component).
+  /// Components of the active pairs over the nodes rows (0 .. rows-1) and columns (rows ..):
+  /// each component's rows in key order, its columns in index order and its pairs, in flat
+  /// arrays (counting sort by component), and each node's place among its component's rows or
+  /// columns in local_.
   void group_components() {
     const int n = rows_ + cols_;
     resize_with_room(parent_, static_cast<std::size_t>(n));
     for (int x = 0; x < n; ++x) parent_[x] = x;
+    assign_with_room(seen_, static_cast<std::size_t>(n), char{0});
     for (const int t : active_) {
-      const int a = find(pairs_[t].row);
-      const int b = find(rows_ + pairs_[t].col);
+      const int row = pairs_[t].row;
+      const int col = rows_ + pairs_[t].col;
+      seen_[row] = 1;
+      seen_[col] = 1;
+      const int a = find(row);
+      const int b = find(col);
       if (a != b) parent_[std::max(a, b)] = std::min(a, b);
     }
     // Each node's parent is smaller than the node, so one ascending pass points every node at
     // its root.
     for (int x = 0; x < n; ++x) parent_[x] = parent_[parent_[x]];
-    // Label each root in order of first appearance; count each component's pairs and nodes.
+    if (!rows_sorted_) sort_rows();
+    // Components are labelled in the key order of their first row; each node's local index is
+    // its rank among its component's rows (by key) or columns (by index).
     assign_with_room(root_label_, static_cast<std::size_t>(n), -1);
-    assign_with_room(seen_, static_cast<std::size_t>(n), char{0});
-    resize_with_room(pair_label_, active_.size());
-    node_first_.clear();
+    resize_with_room(local_, static_cast<std::size_t>(n));
+    row_first_.clear();
+    col_first_.clear();
     pair_first_.clear();
-    members_.clear();
     count_ = 0;
-    const auto add_member = [&](int x, int label) {
-      if (seen_[x]) return;
-      seen_[x] = 1;
-      members_.push_back({x, label});
-      ++node_first_[label];
-    };
-    for (std::size_t i = 0; i < active_.size(); ++i) {
-      const Pair& p = pairs_[active_[i]];
-      int& label = root_label_[parent_[p.row]];
+    for (const auto& key_row : row_order_) {
+      const int x = key_row.second;
+      if (!seen_[x]) continue;
+      int& label = root_label_[parent_[x]];
       if (label < 0) {
         label = count_++;
-        node_first_.push_back(0);
+        row_first_.push_back(0);
+        col_first_.push_back(0);
         pair_first_.push_back(0);
       }
+      local_[x] = row_first_[label]++;
+    }
+    for (int x = rows_; x < n; ++x) {
+      if (seen_[x]) local_[x] = col_first_[root_label_[parent_[x]]]++;
+    }
+    resize_with_room(pair_label_, active_.size());
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const int label = root_label_[parent_[pairs_[active_[i]].row]];
       pair_label_[i] = label;
       ++pair_first_[label];
-      add_member(p.row, label);
-      add_member(rows_ + p.col, label);
     }
-    exclusive_prefix_sum(node_first_);
+    exclusive_prefix_sum(row_first_);
+    exclusive_prefix_sum(col_first_);
     exclusive_prefix_sum(pair_first_);
-    resize_with_room(nodes_, members_.size());
-    resize_with_room(fill_, node_first_.size() - 1);
-    std::copy(node_first_.begin(), node_first_.end() - 1, fill_.begin());
-    for (const auto& [x, label] : members_) nodes_[fill_[label]++] = x;
-    resize_with_room(by_component_, active_.size());
+    resize_with_room(component_rows_, static_cast<std::size_t>(row_first_.back()));
+    resize_with_room(component_cols_, static_cast<std::size_t>(col_first_.back()));
+    for (int x = 0; x < n; ++x) {
+      if (!seen_[x]) continue;
+      const int label = root_label_[parent_[x]];
+      if (x < rows_) {
+        component_rows_[row_first_[label] + local_[x]] = x;
+      } else {
+        component_cols_[col_first_[label] + local_[x]] = x - rows_;
+      }
+    }
+    resize_with_room(fill_, static_cast<std::size_t>(count_));
     std::copy(pair_first_.begin(), pair_first_.end() - 1, fill_.begin());
+    resize_with_room(by_component_, active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i)
       by_component_[fill_[pair_label_[i]]++] = active_[i];
+  }
+
+  /// The rows in key order, once per frame: both passes use it.
+  void sort_rows() {
+    row_order_.clear();
+    for (int x = 0; x < rows_; ++x) row_order_.push_back({key_[x], x});
+    std::sort(row_order_.begin(), row_order_.end());
+    rows_sorted_ = true;
   }
 
   /// Turns counts into offsets: v[k] = sum of the counts before k, and one more entry, the total.
@@ -155,24 +190,9 @@ class GatedAssignment {
   /// Solves component k: rows by key, then columns by index, then (with dummies) one zero-cost
   /// column per row in row order, every pair's cost lowered by `shift`.
   void solve_component(int k, Scalar shift, bool dummies) {
-    sorted_rows_.clear();
-    sorted_cols_.clear();
-    for (int s = node_first_[k]; s < node_first_[k + 1]; ++s) {
-      const int x = nodes_[s];
-      if (x < rows_) {
-        sorted_rows_.push_back({key_[x], x});
-      } else {
-        sorted_cols_.push_back(x - rows_);
-      }
-    }
-    std::sort(sorted_rows_.begin(), sorted_rows_.end());
-    std::sort(sorted_cols_.begin(), sorted_cols_.end());
-    const int nr = static_cast<int>(sorted_rows_.size());
-    const int nd = static_cast<int>(sorted_cols_.size());
+    const int nr = row_first_[k + 1] - row_first_[k];
+    const int nd = col_first_[k + 1] - col_first_[k];
     const int nc = nd + (dummies ? nr : 0);
-    resize_with_room(local_, static_cast<std::size_t>(rows_ + cols_));
-    for (int a = 0; a < nr; ++a) local_[sorted_rows_[a].second] = a;
-    for (int b = 0; b < nd; ++b) local_[rows_ + sorted_cols_[b]] = b;
 
     // The layout of solve_assignment's sub-problems: row-major, transposed when rows > cols.
     const bool transposed = nr > nc;
@@ -195,17 +215,13 @@ class GatedAssignment {
     if (match_.size() < static_cast<std::size_t>(short_side)) {
       resize_with_room(match_, static_cast<std::size_t>(short_side));
     }
-    if (jv_.solve(sub_.data(), short_side, std::max(nr, nc), match_.data())) {
-      for (int p = 0; p < short_side; ++p) {
-        if (match_[p] >= 0) {
-          record(transposed ? match_[p] : p, transposed ? p : match_[p], nd);
-        }
-      }
-      return;
+    if (!jv_.solve(sub_.data(), short_side, std::max(nr, nc), match_.data())) {
+      solve_parts(short_side, std::max(nr, nc));
     }
-    solve_parts(short_side, std::max(nr, nc));
     for (int p = 0; p < short_side; ++p) {
-      if (match_[p] >= 0) record(transposed ? match_[p] : p, transposed ? p : match_[p], nd);
+      if (match_[p] >= 0) {
+        record(k, transposed ? match_[p] : p, transposed ? p : match_[p], nd);
+      }
     }
   }
 
@@ -314,11 +330,11 @@ class GatedAssignment {
     }
   }
 
-  /// Matches local row a with local column b unless b is a dummy (b >= nd).
-  void record(int a, int b, int nd) {
+  /// Matches local row a of component k with its local column b unless b is a dummy (b >= nd).
+  void record(int k, int a, int b, int nd) {
     if (b >= nd) return;
-    const int row = sorted_rows_[a].second;
-    const int col = sorted_cols_[b];
+    const int row = component_rows_[row_first_[k] + a];
+    const int col = component_cols_[col_first_[k] + b];
     row_match_[row] = col;
     col_match_[col] = row;
   }
@@ -328,14 +344,15 @@ class GatedAssignment {
   std::vector<std::uint64_t> key_;
   std::vector<int> row_match_, col_match_;
 
+  std::vector<std::pair<std::uint64_t, int>> row_order_;  ///< (key, row), sorted once a frame
+  bool rows_sorted_ = false;
+
   // Per-pass scratch.
-  std::vector<int> active_, parent_, root_label_, pair_label_, nodes_, by_component_;
-  std::vector<char> seen_;
-  std::vector<std::pair<int, int>> members_;  ///< node and its component
-  std::vector<int> node_first_, pair_first_, fill_;
+  std::vector<int> active_, parent_, root_label_, pair_label_, by_component_;
+  std::vector<char> seen_;  ///< per node: whether an active pair has it
+  std::vector<int> row_first_, col_first_, pair_first_, fill_;
+  std::vector<int> component_rows_, component_cols_, local_;
   int count_ = 0;
-  std::vector<std::pair<std::uint64_t, int>> sorted_rows_;
-  std::vector<int> sorted_cols_, local_;
   std::vector<double> sub_;
   std::vector<int> match_;
   JvSolver jv_;
