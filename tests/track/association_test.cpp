@@ -2,6 +2,8 @@
 // Kalman fusion of associated detections. Costs are worked out by hand in the comments.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <agrimot/track/tracker.hpp>
 
 #include "test_detections.hpp"
@@ -169,4 +171,33 @@ TEST_CASE("the covariance floor keeps a static track from becoming over-confiden
   // Without the floor 200 updates at 1e-6 would leave about sqrt(q R) = 3e-7; the floor is 1e-6.
   CHECK(cov.diagonal().minCoeff() == Approx(1e-6).epsilon(1e-9));
   CHECK(cov.diagonal().maxCoeff() == Approx(1e-6).epsilon(1e-9));
+}
+
+TEST_CASE("the covariance floor raises only the eigenvalues below it") {
+  auto config = agrimot::TrackerConfig::recommended();
+  config.n_init = 0;
+  SECTION("all of them: the covariance becomes the floor times the identity, exactly") {
+    agrimot::Tracker3d tracker(config);
+    tracker.step({detection_at(0, 0, 1, 1e-8)}, 0.0);
+    CHECK(tracker.tracks().at(0).position().cov == 1e-6 * Eigen::Matrix3d::Identity());
+  }
+  SECTION("one of them, along an axis tilted in the x-y plane") {
+    // R = V diag(4e-6, 1e-8, 2e-6) Vᵀ with V the rotation by 30° about z; the floor lifts the
+    // middle eigenvalue to 1e-6 and keeps the eigenvectors: V diag(4e-6, 1e-6, 2e-6) Vᵀ, whose
+    // x-y block is [[c² 4e-6 + s² 1e-6, c s (4e-6 - 1e-6)], [., s² 4e-6 + c² 1e-6]] with
+    // c = cos 30° = √3/2, s = 1/2: [[3.25e-6, 1.299038e-6], [., 1.75e-6]].
+    const double c = std::sqrt(3.0) / 2;
+    const double s = 0.5;
+    Eigen::Matrix3d V;
+    V << c, -s, 0, s, c, 0, 0, 0, 1;
+    agrimot::Detection3d d = detection_at(0, 0, 1, 1);
+    d.position.cov = V * Eigen::Vector3d(4e-6, 1e-8, 2e-6).asDiagonal() * V.transpose();
+    agrimot::Tracker3d tracker(config);
+    tracker.step({d}, 0.0);
+    Eigen::Matrix3d expected;
+    expected << 3.25e-6, std::sqrt(3.0) / 4 * 3e-6, 0, std::sqrt(3.0) / 4 * 3e-6, 1.75e-6, 0, 0, 0,
+        2e-6;
+    const Eigen::Matrix3d cov = tracker.tracks().at(0).position().cov;
+    CHECK((cov - expected).cwiseAbs().maxCoeff() <= 1e-18);
+  }
 }

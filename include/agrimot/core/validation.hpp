@@ -37,9 +37,11 @@ std::string number_text(Scalar value) {
   throw InvalidArgument(message + ": " + problem);
 }
 
+/// Throws for the first entry of `m` that is not finite (there must be one). Out of line, so that
+/// the checks on valid input stay small enough to inline.
 template <class Derived>
-void check_finite(const Eigen::MatrixBase<Derived>& m, const char* what, const char* part) {
-  if (m.allFinite()) return;
+[[noreturn, gnu::noinline, gnu::cold]] void throw_non_finite(const Eigen::MatrixBase<Derived>& m,
+                                                             const char* what, const char* part) {
   for (Eigen::Index j = 0; j < m.cols(); ++j) {
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       if (!std::isfinite(m(i, j))) {
@@ -49,6 +51,12 @@ void check_finite(const Eigen::MatrixBase<Derived>& m, const char* what, const c
       }
     }
   }
+  throw_invalid(what, part, "holds an entry that is not a finite number");
+}
+
+template <class Derived>
+void check_finite(const Eigen::MatrixBase<Derived>& m, const char* what, const char* part) {
+  if (!m.allFinite()) throw_non_finite(m, what, part);
 }
 
 template <class Derived>

@@ -43,22 +43,17 @@ Gaussian<typename Model::ScalarType, Model::measurement_dim> predict_measurement
   return z;
 }
 
-/// Corrects the state with a measurement z (mean z, covariance R): S = H P Hᵀ + R,
-/// K = P Hᵀ S⁻¹ (by Cholesky substitution, no explicit inverse), x = x + K (z − H x), and P in the
-/// Joseph form (I − K H) P (I − K H)ᵀ + K R Kᵀ, which stays symmetric positive definite under
-/// rounding where the short form (I − K H) P does not; P is then made exactly symmetric.
-/// Preconditions: P and R symmetric (validate() checks detections). Throws InvalidArgument for a
-/// non-finite entry in x or z, NumericalError when S is not positive definite.
+namespace detail {
+
+/// update() without its checks of x and z, for callers that keep both finite (the tracker
+/// validates every detection and its tracks' states stay finite). Throws NumericalError when S is
+/// not positive definite.
 template <class Model>
-void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_dim>& x,
-            const Gaussian<typename Model::ScalarType, Model::measurement_dim>& z) {
+void update_finite(const Model& m, Gaussian<typename Model::ScalarType, Model::state_dim>& x,
+                   const Gaussian<typename Model::ScalarType, Model::measurement_dim>& z) {
   using Scalar = typename Model::ScalarType;
   constexpr int n = Model::state_dim;
   constexpr int k = Model::measurement_dim;
-  require_finite(x.mean, "update: state mean");
-  require_finite(x.cov, "update: state covariance");
-  require_finite(z.mean, "update: measurement mean");
-  require_finite(z.cov, "update: measurement covariance");
   const typename Model::MeasurementMatrix H = m.H();
   const Eigen::Matrix<Scalar, k, k>& R = z.cov;
   const Eigen::Matrix<Scalar, k, k> S = H * x.cov * H.transpose() + R;
@@ -75,6 +70,24 @@ void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_di
   const Eigen::Matrix<Scalar, n, n> I_KH = Eigen::Matrix<Scalar, n, n>::Identity() - K * H;
   x.cov = I_KH * x.cov * I_KH.transpose() + K * R * K.transpose();
   symmetrize(x.cov);
+}
+
+}  // namespace detail
+
+/// Corrects the state with a measurement z (mean z, covariance R): S = H P Hᵀ + R,
+/// K = P Hᵀ S⁻¹ (by Cholesky substitution, no explicit inverse), x = x + K (z − H x), and P in the
+/// Joseph form (I − K H) P (I − K H)ᵀ + K R Kᵀ, which stays symmetric positive definite under
+/// rounding where the short form (I − K H) P does not; P is then made exactly symmetric.
+/// Preconditions: P and R symmetric (validate() checks detections). Throws InvalidArgument for a
+/// non-finite entry in x or z, NumericalError when S is not positive definite.
+template <class Model>
+void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_dim>& x,
+            const Gaussian<typename Model::ScalarType, Model::measurement_dim>& z) {
+  require_finite(x.mean, "update: state mean");
+  require_finite(x.cov, "update: state covariance");
+  require_finite(z.mean, "update: measurement mean");
+  require_finite(z.cov, "update: measurement covariance");
+  detail::update_finite(m, x, z);
 }
 
 }  // namespace agrimot

@@ -9,6 +9,7 @@
 
 #include "agrimot/core/box.hpp"
 #include "agrimot/core/gaussian.hpp"
+#include "agrimot/core/small_cholesky.hpp"
 #include "agrimot/filter/kalman.hpp"
 #include "agrimot/track/detail/deferred_prediction.hpp"
 #include "agrimot/track/detection.hpp"
@@ -93,10 +94,10 @@ class Track {
     now_ = frame;
   }
 
-  /// Fuses an associated detection (the state predicted to `frame`) and takes over its class, box
-  /// and score.
+  /// Fuses an associated detection (validated by the tracker; the state predicted to `frame`) and
+  /// takes over its class, box and score.
   void associate(const Model& model, const Detection<Scalar>& detection, std::int64_t frame) {
-    agrimot::update(model, x_, detection.position);
+    detail::update_finite(model, x_, detection.position);
     label_ = detection.label;
     box_ = detection.box;
     score_ = detection.score;
@@ -111,13 +112,24 @@ class Track {
   /// object observed many times cannot become more certain than the sensor justifies.
   void floor_position_covariance(Scalar min_variance) {
     using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+    auto P = x_.cov.template topLeftCorner<3, 3>();
+    // The two common cases need no eigendecomposition (whose closed form takes a cosine, a sine
+    // and an arc tangent), only a factorisation: every eigenvalue above the floor (P - floor I
+    // positive definite) leaves P as it is, and every eigenvalue below it (floor I - P positive
+    // definite), as for a fruit seen many times, makes P the floor times I, exactly.
+    const Matrix3 floor = min_variance * Matrix3::Identity();
+    if (SmallCholesky<Scalar, 3>(Matrix3(P - floor)).ok()) return;
+    if (SmallCholesky<Scalar, 3>(Matrix3(floor - P)).ok()) {
+      P = floor;
+      return;
+    }
     Eigen::SelfAdjointEigenSolver<Matrix3> eig;
-    eig.computeDirect(x_.cov.template topLeftCorner<3, 3>());
+    eig.computeDirect(P);
     const auto lambda = eig.eigenvalues();
     if (lambda.minCoeff() >= min_variance) return;
     const Matrix3 floored = eig.eigenvectors() * lambda.cwiseMax(min_variance).asDiagonal() *
                             eig.eigenvectors().transpose();
-    x_.cov.template topLeftCorner<3, 3>() = Scalar(0.5) * (floored + floored.transpose());
+    P = Scalar(0.5) * (floored + floored.transpose());
   }
 
   TrackId id_;

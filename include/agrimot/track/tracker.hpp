@@ -249,17 +249,18 @@ class Tracker {
   std::uint32_t add_row(std::uint32_t slot) {
     TrackType& track = tracks_[position_of_[slot]];
     if constexpr (deferred) track.catch_up(model_, frame_);
-    const Gaussian<Scalar, 3> predicted = track.position();
-    const SmallCholesky<Scalar, 3> llt(predicted.cov);
-    if (!llt.ok()) {
+    // Built in place: a copy would read whole vectors back from the scalar stores that made them,
+    // which the store buffer cannot forward.
+    Gaussian<Scalar, 3>& predicted = row_position_.emplace_back();
+    predicted.mean = track.state().mean.template head<3>();
+    predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
+    if (!row_llt_.emplace_back(predicted.cov).ok()) {
       throw NumericalError("Tracker: track " + std::to_string(track.id()) +
                            " lost positive definiteness");
     }
     const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
     row_of_slot_[slot] = row;
     row_slot_.push_back(slot);
-    row_position_.push_back(predicted);
-    row_llt_.push_back(llt);
     return row;
   }
 

@@ -171,7 +171,7 @@ class GatedAssignment {
   /// The rows in key order, once per frame: both passes use it.
   void sort_rows() {
     row_order_.clear();
-    for (int x = 0; x < rows_; ++x) row_order_.push_back({key_[x], x});
+    for (int x = 0; x < rows_; ++x) row_order_.emplace_back(key_[x], x);
     std::sort(row_order_.begin(), row_order_.end());
     rows_sorted_ = true;
   }

@@ -420,11 +420,29 @@ class SpatialIndex {
   void visit_probes(std::uint32_t slot, std::size_t begin, std::size_t end, Scalar reach,
                     Visit& visit) {
     const Record& r = records_[slot];
-    for (std::size_t k = begin; k < end; ++k) {
-      const Probe& p = probes_[k];
-      if (p.label != r.label) continue;
+    const auto passes = [&](const Probe& p) {
       const Vector3 diff = p.mean - r.mean;  // detection mean minus track mean
-      if (diff.squaredNorm() <= reach + p.reach) visit(slot, p.index);
+      return (p.label == r.label) & (diff.squaredNorm() <= reach + p.reach);
+    };
+    if (end - begin < 4) {
+      for (std::size_t k = begin; k < end; ++k) {
+        if (passes(probes_[k])) visit(slot, probes_[k].index);
+      }
+      return;
+    }
+    // Over more probes the test is made for a chunk of them first, without a branch, and the
+    // pairs that pass are visited after: which probes pass is as good as random, so a branch on
+    // each would be mispredicted about as often as it is taken.
+    constexpr std::size_t chunk = 32;
+    std::array<std::uint32_t, chunk> passed;
+    for (std::size_t first = begin; first < end; first += chunk) {
+      const std::size_t last = std::min(first + chunk, end);
+      std::size_t count = 0;
+      for (std::size_t k = first; k < last; ++k) {
+        passed[count] = probes_[k].index;
+        count += static_cast<std::size_t>(passes(probes_[k]));
+      }
+      for (std::size_t i = 0; i < count; ++i) visit(slot, passed[i]);
     }
   }
 
