@@ -28,6 +28,11 @@ double relative_difference(const Eigen::MatrixBase<Derived>& actual,
                              expected.norm());
 }
 
+/// ConstantPosition without its identity_measurement declaration.
+struct GeneralPosition : agrimot::ConstantPosition3d {
+  static constexpr bool identity_measurement = false;
+};
+
 agrimot::Gaussian3d some_state() {
   Eigen::Matrix3d p;
   p << 0.04, 0.01, 0,     //
@@ -64,6 +69,25 @@ TEST_CASE("update, constant position: the product of the two Gaussians") {
   INFO("worst relative error: covariance " << worst_cov << ", mean " << worst_mean);
   CHECK(worst_cov <= 1e-12);
   CHECK(worst_mean <= 1e-12);
+}
+
+TEST_CASE("update, constant position: the identity form agrees with the general form") {
+  // ConstantPosition declares H = I, so update() leaves out the products with H; GeneralPosition
+  // hides the declaration and takes the general form on the same numbers.
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    agrimot::Gaussian3d x{agrimot_test::random_vector<3>(rng, 2),
+                          agrimot_test::random_spd<3>(rng, -2, 0)};
+    agrimot::Gaussian3d general = x;
+    const agrimot::Gaussian3d z{agrimot_test::random_vector<3>(rng, 2),
+                                agrimot_test::random_spd<3>(rng, -2, 0)};
+    agrimot::update(agrimot::ConstantPosition3d{}, x, z);
+    agrimot::update(GeneralPosition{}, general, z);
+    CHECK(x.cov == x.cov.transpose());
+    // Both round differently; each is within 1e-12 of the exact posterior (the test above).
+    CHECK((x.cov - general.cov).norm() <= 1e-12 * general.cov.norm());
+    CHECK((x.mean - general.mean).norm() <= 1e-12 * general.mean.norm());
+  }
 }
 
 TEST_CASE("update, constant velocity: the information-form posterior") {

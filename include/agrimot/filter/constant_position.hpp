@@ -42,6 +42,8 @@ struct ConstantPosition {
 
   /// Identity: the position is measured directly.
   MeasurementMatrix H() const { return MeasurementMatrix::Identity(); }
+  /// H = I, which lets update() leave out the products with it.
+  static constexpr bool identity_measurement = true;
 
   /// The state a first measurement gives: x = z.mean, P = z.cov (= R).
   Gaussian<Scalar, state_dim> initial_state(const Gaussian<Scalar, measurement_dim>& z) const {

@@ -4,6 +4,8 @@
 /// filter/constant_velocity.hpp): a type with ScalarType, state_dim, measurement_dim, F(dt), Q(dt)
 /// and H(). The state is a Gaussian (x = mean, P = cov); a measurement z carries R as its cov.
 
+#include <type_traits>
+
 #include <Eigen/Core>
 
 #include "agrimot/core/error.hpp"
@@ -45,6 +47,65 @@ Gaussian<typename Model::ScalarType, Model::measurement_dim> predict_measurement
 
 namespace detail {
 
+/// Whether a model declares `identity_measurement = true`: H = I, the state is what is measured.
+template <class Model, class = void>
+struct IdentityMeasurement : std::false_type {};
+template <class Model>
+struct IdentityMeasurement<Model, std::void_t<decltype(Model::identity_measurement)>>
+    : std::bool_constant<Model::identity_measurement> {};
+
+/// The update of update_finite() when H = I, written out: S = P + R, Kᵀ = S⁻¹ Pᵀ, and the Joseph
+/// form (I − K) P (I − K)ᵀ + K R Kᵀ computed on and below the diagonal only and mirrored, which
+/// makes it exactly symmetric. The general form multiplies by H and I − K H in full, 3 × 3
+/// products that cost several times this.
+template <class Scalar, int n>
+void update_identity(Gaussian<Scalar, n>& x, const Gaussian<Scalar, n>& z) {
+  using Matrix = Eigen::Matrix<Scalar, n, n>;
+  const Matrix& P = x.cov;
+  const Matrix& R = z.cov;
+  const SmallCholesky<Scalar, n> llt(Matrix(P + R));
+  if (!llt.ok()) {
+    throw NumericalError(
+        "update: the innovation covariance S = H P H^T + R is not positive definite");
+  }
+  Matrix Kt = P.transpose();
+  llt.solve_in_place(Kt);  // Kᵀ = S⁻¹ Pᵀ: K(i, j) = Kt(j, i)
+  const Eigen::Matrix<Scalar, n, 1> innovation = z.mean - x.mean;
+  Matrix A;   // I − K
+  Matrix AP;  // (I − K) P
+  Matrix KR;  // K R
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) A(i, j) = (i == j ? Scalar(1) : Scalar(0)) - Kt(j, i);
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      Scalar ap = 0;
+      Scalar kr = 0;
+      for (int p = 0; p < n; ++p) {
+        ap += A(i, p) * P(p, j);
+        kr += Kt(p, i) * R(p, j);
+      }
+      AP(i, j) = ap;
+      KR(i, j) = kr;
+    }
+  }
+  Matrix updated;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) {
+      Scalar v = 0;
+      for (int p = 0; p < n; ++p) v += AP(i, p) * A(j, p) + KR(i, p) * Kt(p, j);
+      updated(i, j) = v;
+      updated(j, i) = v;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    Scalar gain = 0;
+    for (int p = 0; p < n; ++p) gain += Kt(p, i) * innovation(p);
+    x.mean(i) += gain;
+  }
+  x.cov = updated;
+}
+
 /// update() without its checks of x and z, for callers that keep both finite (the tracker
 /// validates every detection and its tracks' states stay finite). Throws NumericalError when S is
 /// not positive definite.
@@ -54,6 +115,11 @@ void update_finite(const Model& m, Gaussian<typename Model::ScalarType, Model::s
   using Scalar = typename Model::ScalarType;
   constexpr int n = Model::state_dim;
   constexpr int k = Model::measurement_dim;
+  if constexpr (IdentityMeasurement<Model>::value) {
+    static_assert(n == k, "identity_measurement needs as many measurements as states");
+    update_identity(x, z);
+    return;
+  }
   const typename Model::MeasurementMatrix H = m.H();
   const Eigen::Matrix<Scalar, k, k>& R = z.cov;
   const Eigen::Matrix<Scalar, k, k> S = H * x.cov * H.transpose() + R;

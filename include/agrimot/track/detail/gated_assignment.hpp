@@ -103,20 +103,12 @@ class GatedAssignment {
   void group_components() {
     const int n = rows_ + cols_;
     resize_with_room(parent_, static_cast<std::size_t>(n));
-    for (int x = 0; x < n; ++x) parent_[x] = x;
     assign_with_room(seen_, static_cast<std::size_t>(n), char{0});
-    for (const int t : active_) {
-      const int row = pairs_[t].row;
-      const int col = rows_ + pairs_[t].col;
-      seen_[row] = 1;
-      seen_[col] = 1;
-      const int a = find(row);
-      const int b = find(col);
-      if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    if (rows_ <= 64) {
+      join_by_masks();
+    } else {
+      join_by_union_find();
     }
-    // Each node's parent is smaller than the node, so one ascending pass points every node at
-    // its root.
-    for (int x = 0; x < n; ++x) parent_[x] = parent_[parent_[x]];
     if (!rows_sorted_) sort_rows();
     // Components are labelled in the key order of their first row; each node's local index is
     // its rank among its component's rows (by key) or columns (by index).
@@ -166,6 +158,73 @@ class GatedAssignment {
     resize_with_room(by_component_, active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i)
       by_component_[fill_[pair_label_[i]]++] = active_[i];
+  }
+
+  /// Marks the nodes of the active pairs in seen_ and points each at the same node of its
+  /// component in parent_, by union-find.
+  void join_by_union_find() {
+    const int n = rows_ + cols_;
+    for (int x = 0; x < n; ++x) parent_[x] = x;
+    for (const int t : active_) {
+      const int row = pairs_[t].row;
+      const int col = rows_ + pairs_[t].col;
+      seen_[row] = 1;
+      seen_[col] = 1;
+      const int a = find(row);
+      const int b = find(col);
+      if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    }
+    // Each node's parent is smaller than the node, so one ascending pass points every node at
+    // its root.
+    for (int x = 0; x < n; ++x) parent_[x] = parent_[parent_[x]];
+  }
+
+  /// As join_by_union_find, for at most 64 rows (a frame of one plant): each column's rows as a
+  /// bit mask, merged into the disjoint row sets of the components. The union-find's chains of
+  /// dependent loads and unpredictable loop exits cost more than these few word operations.
+  void join_by_masks() {
+    assign_with_room(col_rows_, static_cast<std::size_t>(cols_), std::uint64_t{0});
+    for (const int t : active_) {
+      const Pair& p = pairs_[t];
+      seen_[p.row] = 1;
+      seen_[rows_ + p.col] = 1;
+      col_rows_[p.col] |= std::uint64_t{1} << p.row;
+    }
+    // Merging a column's rows with every set they meet keeps the sets disjoint, so a set that
+    // missed the column's rows misses the merged set too: one pass over the sets suffices.
+    row_sets_.clear();
+    for (int c = 0; c < cols_; ++c) {
+      std::uint64_t merged = col_rows_[c];
+      if (merged == 0) continue;
+      for (std::size_t k = 0; k < row_sets_.size();) {
+        if ((row_sets_[k] & merged) != 0) {
+          merged |= row_sets_[k];
+          row_sets_[k] = row_sets_.back();
+          row_sets_.pop_back();
+        } else {
+          ++k;
+        }
+      }
+      row_sets_.push_back(merged);
+    }
+    for (const std::uint64_t set : row_sets_) {
+      const int first = lowest_bit(set);
+      for (std::uint64_t rest = set; rest != 0; rest &= rest - 1) parent_[lowest_bit(rest)] = first;
+    }
+    for (int c = 0; c < cols_; ++c) {
+      if (col_rows_[c] != 0) parent_[rows_ + c] = parent_[lowest_bit(col_rows_[c])];
+    }
+  }
+
+  /// Index of the lowest set bit of m != 0.
+  static int lowest_bit(std::uint64_t m) {
+#if defined(__GNUC__)
+    return __builtin_ctzll(m);
+#else
+    int i = 0;
+    for (; (m & 1) == 0; m >>= 1) ++i;
+    return i;
+#endif
   }
 
   /// The rows in key order, once per frame: both passes use it.
@@ -350,6 +409,7 @@ class GatedAssignment {
   // Per-pass scratch.
   std::vector<int> active_, parent_, root_label_, pair_label_, by_component_;
   std::vector<char> seen_;  ///< per node: whether an active pair has it
+  std::vector<std::uint64_t> col_rows_, row_sets_;
   std::vector<int> row_first_, col_first_, pair_first_, fill_;
   std::vector<int> component_rows_, component_cols_, local_;
   int count_ = 0;
