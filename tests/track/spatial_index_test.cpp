@@ -175,6 +175,18 @@ TEST_CASE("the spatial index changes nothing under the recommended preset, both 
   }
 }
 
+TEST_CASE("frames with more than 64 candidate tracks give the reference's world model too") {
+  // The assignment finds the components of a frame from bit masks of its candidate tracks when
+  // there are at most 64 of them, by union-find otherwise. Here the camera sees the whole row on
+  // every frame: about 150 detections, each with a candidate track.
+  SceneOptions options;
+  options.view = 2 * options.row_length;
+  options.frames = 15;
+  for (auto config : {TrackerConfig::paper(), TrackerConfig::recommended()}) {
+    compare_static(config, options, 19);
+  }
+}
+
 TEST_CASE("the spatial index changes nothing with births confirmed at once or late, and expiry") {
   auto config = TrackerConfig::paper();
   config.cost = agrimot::CostModel::innovation;
