@@ -3,6 +3,7 @@
 #include <random>
 #include <vector>
 
+#include "agrimot/assign/detail/jv_solver.hpp"
 #include "agrimot/assign/detail/matching_parts.hpp"
 #include "agrimot/assign/detail/subproblem_solver.hpp"
 #include "agrimot/assign/solve_assignment.hpp"
@@ -48,7 +49,7 @@ Optimum whole_solve(const Eigen::MatrixXd& c) {
   const int rows = static_cast<int>(m.rows());
   const int cols = static_cast<int>(m.cols());
   agrimot::detail::SubproblemSolver solver(rows, cols);
-  solver.solve_oriented(m.data(), {nullptr, rows}, {nullptr, cols}, false);
+  solver.solve_oriented(m.data(), {nullptr, rows}, {nullptr, cols}, false, false);
   const Assignment a = solver.finish(false);
   return {pairs(a), a.total_cost};
 }
@@ -128,4 +129,29 @@ TEST_CASE("a maximum matching splits rows and columns into completely assignable
         std::vector<MatchingPart>{surplus_rows, surplus_rows, perfect, surplus_cols});
   CHECK(std::vector<MatchingPart>(col_part, col_part + 4) ==
         std::vector<MatchingPart>{surplus_rows, perfect, surplus_cols, surplus_cols});
+}
+
+TEST_CASE("JvSolver answers the same with and without the gated hint", "[assign][components]") {
+  // The hint only changes how a row's two cheapest columns are found (selects instead of
+  // branches); integer costs make ties common, where a difference in the order of comparisons
+  // would show.
+  std::mt19937 rng(4242);
+  std::uniform_int_distribution<int> size(1, 24);
+  agrimot::detail::JvSolver branches;
+  agrimot::detail::JvSolver selects;
+  for (int trial = 0; trial < 400; ++trial) {
+    int rows = size(rng);
+    int cols = size(rng);
+    if (rows > cols) std::swap(rows, cols);
+    const double density = 0.1 + 0.9 * (trial % 10) / 9.0;
+    const Eigen::MatrixXd c = sparse_matrix(rng, rows, cols, density, 4);
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m = c;
+    std::vector<int> a(static_cast<std::size_t>(rows));
+    std::vector<int> b(static_cast<std::size_t>(rows));
+    const bool complete_a = branches.solve(m.data(), rows, cols, a.data(), false);
+    const bool complete_b = selects.solve(m.data(), rows, cols, b.data(), true);
+    CAPTURE(trial, rows, cols, density);
+    CHECK(complete_a == complete_b);
+    CHECK(a == b);
+  }
 }

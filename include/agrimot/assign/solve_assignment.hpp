@@ -62,7 +62,7 @@ inline void join_allowed_pairs(const double* c, int rows, int cols, bool transpo
 inline Assignment solve_oriented_dense(const double* c, int rows, int cols, bool transposed) {
   SubproblemSolver solver(rows, cols);
   if (all_ordinary(c, static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols))) {
-    solver.solve_oriented(c, {nullptr, rows}, {nullptr, cols}, false);
+    solver.solve_oriented(c, {nullptr, rows}, {nullptr, cols}, false, false);
     return solver.finish(transposed);
   }
   BipartiteComponents components;

@@ -31,8 +31,9 @@ class JvSolver {
  public:
   /// Solves the rows x cols row-major matrix at `cost` (rows <= cols; entries finite or +inf, of
   /// magnitude far below overflow) and writes each row's column, or -1, to `col_of_row`. Returns
-  /// whether every row was assigned, i.e. whether the answer is the minimum-cost one.
-  bool solve(const double* cost, int rows, int cols, int* col_of_row) {
+  /// whether every row was assigned, i.e. whether the answer is the minimum-cost one. `gated`
+  /// tells that many entries are +inf, a matter of speed only: the answer is the same.
+  bool solve(const double* cost, int rows, int cols, int* col_of_row, bool gated = false) {
     c_ = cost;
     nr_ = rows;
     nc_ = cols;
@@ -47,7 +48,13 @@ class JvSolver {
     } else {
       transfer_reductions();
     }
-    for (int round = 0; round < 2 && nfree_ > 0; ++round) reduce_augmenting_rows();
+    for (int round = 0; round < 2 && nfree_ > 0; ++round) {
+      if (gated) {
+        reduce_augmenting_rows<true>();
+      } else {
+        reduce_augmenting_rows<false>();
+      }
+    }
     for (int i = 0; i < nr_; ++i) {
       if (col4row_[i] >= 0) u_[i] = row_ptr(i)[col4row_[i]] - v_[col4row_[i]];
     }
@@ -138,7 +145,10 @@ class JvSolver {
   /// (lowering that column's v to the row's second cheapest) and evicts the column's holder.
   /// Work is capped at about two row scans per row (the best trade against the searches on random
   /// matrices of 64 to 2048 rows), so that near-ties cannot make the round crawl; rows left over
-  /// go to the searches.
+  /// go to the searches. `selects`: find a row's two cheapest columns by selects instead of
+  /// branches, faster on gated matrices, where whether an entry is among them is as good as
+  /// random; on dense ones the branches are soon predicted and the selects cost more.
+  template <bool selects>
   void reduce_augmenting_rows() {
     const int listed = nfree_;
     long budget = 2L * nr_ + 16;
@@ -153,7 +163,14 @@ class JvSolver {
       int j2 = -1;
       for (int j = 0; j < nc_; ++j) {
         const double h = row[j] - v_[j];
-        if (h < u2) {
+        if constexpr (selects) {
+          const bool first = h < u1;
+          const bool second = h < u2;
+          j2 = first ? j1 : (second ? j : j2);
+          u2 = first ? u1 : std::min(u2, h);
+          j1 = first ? j : j1;
+          u1 = std::min(u1, h);
+        } else if (h < u2) {
           if (h < u1) {
             u2 = u1;
             j2 = j1;

@@ -59,16 +59,18 @@ class SubproblemSolver {
     if (sub_.size() < n) sub_.resize(n);
     const bool transposed = rows.size() > cols.size();
     fill(SubMatrix(sub_.data(), rows.size(), cols.size(), transposed));
-    solve_oriented(sub_.data(), rows, cols, transposed);
+    solve_oriented(sub_.data(), rows, cols, transposed, true);
   }
 
   /// Solves a sub-problem whose matrix `m` is already laid out as solve() lays it out: row-major
-  /// rows x cols, or cols x rows when `transposed`.
-  void solve_oriented(const double* m, IndexSpan rows, IndexSpan cols, bool transposed) {
+  /// rows x cols, or cols x rows when `transposed`. `gated`: many entries are +inf (as in the
+  /// components solve() is given), a hint to JvSolver.
+  void solve_oriented(const double* m, IndexSpan rows, IndexSpan cols, bool transposed,
+                      bool gated) {
     const int nr = transposed ? cols.size() : rows.size();
     const int nc = transposed ? rows.size() : cols.size();
     if (match_.size() < static_cast<std::size_t>(nr)) match_.resize(static_cast<std::size_t>(nr));
-    if (!jv_.solve(m, nr, nc, match_.data())) solve_parts(m, nr, nc);
+    if (!jv_.solve(m, nr, nc, match_.data(), gated)) solve_parts(m, nr, nc);
     for (int p = 0; p < nr; ++p) {
       const int q = match_[p];
       if (q < 0) continue;
@@ -128,7 +130,7 @@ class SubproblemSolver {
       if (part_match_.size() < static_cast<std::size_t>(pr)) {
         part_match_.resize(static_cast<std::size_t>(pr));
       }
-      jv_.solve(part_.data(), pr, pc, part_match_.data());  // complete by construction
+      jv_.solve(part_.data(), pr, pc, part_match_.data(), true);  // complete by construction
       for (int x = 0; x < pr; ++x) {
         const int y = part_match_[x];
         if (y < 0) continue;

@@ -274,7 +274,7 @@ class GatedAssignment {
     if (match_.size() < static_cast<std::size_t>(short_side)) {
       resize_with_room(match_, static_cast<std::size_t>(short_side));
     }
-    if (!jv_.solve(sub_.data(), short_side, std::max(nr, nc), match_.data())) {
+    if (!jv_.solve(sub_.data(), short_side, std::max(nr, nc), match_.data(), true)) {
       solve_parts(short_side, std::max(nr, nc));
     }
     for (int p = 0; p < short_side; ++p) {
@@ -325,7 +325,8 @@ class GatedAssignment {
       if (part_match_.size() < static_cast<std::size_t>(pr)) {
         resize_with_room(part_match_, static_cast<std::size_t>(pr));
       }
-      jv_.solve(part_.data(), pr, std::max(a_count, b_count), part_match_.data());  // complete
+      // Complete by construction.
+      jv_.solve(part_.data(), pr, std::max(a_count, b_count), part_match_.data(), true);
       for (int x = 0; x < pr; ++x) {
         const int y = part_match_[x];
         if (y < 0) continue;
