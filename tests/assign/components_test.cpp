@@ -134,14 +134,14 @@ TEST_CASE("a maximum matching splits rows and columns into completely assignable
 TEST_CASE("JvSolver answers the same with and without the gated hint", "[assign][components]") {
   // The hint only changes how a row's two cheapest columns are found (selects instead of
   // branches); integer costs make ties common, where a difference in the order of comparisons
-  // would show.
+  // would show. Every fourth matrix is square (the column reduction runs first there).
   std::mt19937 rng(4242);
   std::uniform_int_distribution<int> size(1, 24);
   agrimot::detail::JvSolver branches;
   agrimot::detail::JvSolver selects;
-  for (int trial = 0; trial < 400; ++trial) {
+  for (int trial = 0; trial < 1000; ++trial) {
     int rows = size(rng);
-    int cols = size(rng);
+    int cols = trial % 4 == 0 ? rows : size(rng);
     if (rows > cols) std::swap(rows, cols);
     const double density = 0.1 + 0.9 * (trial % 10) / 9.0;
     const Eigen::MatrixXd c = sparse_matrix(rng, rows, cols, density, 4);
