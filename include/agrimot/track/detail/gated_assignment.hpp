@@ -133,11 +133,17 @@ class GatedAssignment {
     for (int x = rows_; x < n; ++x) {
       if (seen_[x]) local_[x] = col_first_[root_label_[parent_[x]]]++;
     }
-    resize_with_room(pair_label_, active_.size());
-    for (std::size_t i = 0; i < active_.size(); ++i) {
-      const int label = root_label_[parent_[pairs_[active_[i]].row]];
-      pair_label_[i] = label;
-      ++pair_first_[label];
+    // One component, the common case under the paper model, owns every pair as they are.
+    const bool one = count_ == 1;
+    if (one) {
+      pair_first_[0] = static_cast<int>(active_.size());
+    } else {
+      resize_with_room(pair_label_, active_.size());
+      for (std::size_t i = 0; i < active_.size(); ++i) {
+        const int label = root_label_[parent_[pairs_[active_[i]].row]];
+        pair_label_[i] = label;
+        ++pair_first_[label];
+      }
     }
     exclusive_prefix_sum(row_first_);
     exclusive_prefix_sum(col_first_);
@@ -153,9 +159,13 @@ class GatedAssignment {
         component_cols_[col_first_[label] + local_[x]] = x - rows_;
       }
     }
+    resize_with_room(by_component_, active_.size());
+    if (one) {
+      std::copy(active_.begin(), active_.end(), by_component_.begin());
+      return;
+    }
     resize_with_room(fill_, static_cast<std::size_t>(count_));
     std::copy(pair_first_.begin(), pair_first_.end() - 1, fill_.begin());
-    resize_with_room(by_component_, active_.size());
     for (std::size_t i = 0; i < active_.size(); ++i)
       by_component_[fill_[pair_label_[i]]++] = active_[i];
   }
