@@ -4,6 +4,7 @@ agrimot_add_test(agrimot_track_tests
     bad_input_test.cpp
     deferred_prediction_test.cpp
     five_fruits_test.cpp
+    gated_assignment_test.cpp
     lifecycle_test.cpp
     memory_test.cpp
     motion_test.cpp

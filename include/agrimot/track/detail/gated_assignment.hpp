@@ -262,6 +262,12 @@ class GatedAssignment {
     const int nr = row_first_[k + 1] - row_first_[k];
     const int nd = col_first_[k + 1] - col_first_[k];
     const int nc = nd + (dummies ? nr : 0);
+    if (nr == 1 || nd == 1) {
+      if (nr == 1 || !dummies) {
+        solve_line(k, shift, nr == 1, dummies);
+        return;
+      }
+    }
 
     // The layout of solve_assignment's sub-problems: row-major, transposed when rows > cols.
     const bool transposed = nr > nc;
@@ -292,6 +298,30 @@ class GatedAssignment {
         record(k, transposed ? match_[p] : p, transposed ? p : match_[p], nd);
       }
     }
+  }
+
+  /// Solves component k when it has one row (`one_row`) or, without dummies, one column: what
+  /// JvSolver does with a single row, here without building the matrix. The row takes the first
+  /// cheapest entry along the other side (columns by index, or rows by key), the row's dummy
+  /// last among its columns; with v = 0 at the start, as for every rectangular matrix, the
+  /// solver's reduced costs are the costs themselves.
+  void solve_line(int k, Scalar shift, bool one_row, bool dummies) {
+    double best = std::numeric_limits<double>::infinity();
+    int best_at = -1;  // local index along the long side
+    const Pair* best_pair = nullptr;
+    for (int s = pair_first_[k]; s < pair_first_[k + 1]; ++s) {
+      const Pair& p = pairs_[by_component_[s]];
+      const double c = static_cast<double>(p.cost - shift);
+      const int at = one_row ? local_[rows_ + p.col] : local_[p.row];
+      if (c < best || (c == best && at < best_at)) {
+        best = c;
+        best_at = at;
+        best_pair = &p;
+      }
+    }
+    if (dummies && 0.0 < best) return;  // the row's zero-cost dummy column is cheaper
+    row_match_[best_pair->row] = best_pair->col;
+    col_match_[best_pair->col] = best_pair->row;
   }
 
   /// For a sub-problem (the nr x nc matrix in sub_, nr <= nc) that JvSolver could not assign
