@@ -118,24 +118,24 @@ void update_finite(const Model& m, Gaussian<typename Model::ScalarType, Model::s
   if constexpr (IdentityMeasurement<Model>::value) {
     static_assert(n == k, "identity_measurement needs as many measurements as states");
     update_identity(x, z);
-    return;
+  } else {
+    const typename Model::MeasurementMatrix H = m.H();
+    const Eigen::Matrix<Scalar, k, k>& R = z.cov;
+    const Eigen::Matrix<Scalar, k, k> S = H * x.cov * H.transpose() + R;
+    const SmallCholesky<Scalar, k> llt(S);
+    if (!llt.ok()) {
+      throw NumericalError(
+          "update: the innovation covariance S = H P H^T + R is not positive definite");
+    }
+    // K = P Hᵀ S⁻¹, so Kᵀ = S⁻¹ H Pᵀ (S is symmetric).
+    Eigen::Matrix<Scalar, k, n> Kt = H * x.cov.transpose();
+    llt.solve_in_place(Kt);
+    const Eigen::Matrix<Scalar, n, k> K = Kt.transpose();
+    x.mean += K * (z.mean - H * x.mean);
+    const Eigen::Matrix<Scalar, n, n> I_KH = Eigen::Matrix<Scalar, n, n>::Identity() - K * H;
+    x.cov = I_KH * x.cov * I_KH.transpose() + K * R * K.transpose();
+    symmetrize(x.cov);
   }
-  const typename Model::MeasurementMatrix H = m.H();
-  const Eigen::Matrix<Scalar, k, k>& R = z.cov;
-  const Eigen::Matrix<Scalar, k, k> S = H * x.cov * H.transpose() + R;
-  const SmallCholesky<Scalar, k> llt(S);
-  if (!llt.ok()) {
-    throw NumericalError(
-        "update: the innovation covariance S = H P H^T + R is not positive definite");
-  }
-  // K = P Hᵀ S⁻¹, so Kᵀ = S⁻¹ H Pᵀ (S is symmetric).
-  Eigen::Matrix<Scalar, k, n> Kt = H * x.cov.transpose();
-  llt.solve_in_place(Kt);
-  const Eigen::Matrix<Scalar, n, k> K = Kt.transpose();
-  x.mean += K * (z.mean - H * x.mean);
-  const Eigen::Matrix<Scalar, n, n> I_KH = Eigen::Matrix<Scalar, n, n>::Identity() - K * H;
-  x.cov = I_KH * x.cov * I_KH.transpose() + K * R * K.transpose();
-  symmetrize(x.cov);
 }
 
 }  // namespace detail

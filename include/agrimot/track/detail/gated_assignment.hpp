@@ -262,11 +262,9 @@ class GatedAssignment {
     const int nr = row_first_[k + 1] - row_first_[k];
     const int nd = col_first_[k + 1] - col_first_[k];
     const int nc = nd + (dummies ? nr : 0);
-    if (nr == 1 || nd == 1) {
-      if (nr == 1 || !dummies) {
-        solve_line(k, shift, nr == 1, dummies);
-        return;
-      }
+    if (nr == 1 || (nd == 1 && !dummies)) {
+      solve_line(k, shift, nr == 1, dummies);
+      return;
     }
 
     // The layout of solve_assignment's sub-problems: row-major, transposed when rows > cols.
