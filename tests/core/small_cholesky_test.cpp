@@ -66,3 +66,23 @@ TEST_CASE("the factor agrees with Eigen's LLT on random covariances", "[core]") 
     CHECK((ours.factor() - L).cwiseAbs().maxCoeff() <= 1e-12 * L.cwiseAbs().maxCoeff());
   }
 }
+
+TEST_CASE("compute() refactors in place, as a new factorisation would", "[core]") {
+  SmallCholesky<double, 3> chol;
+  CHECK_FALSE(chol.ok());
+  Eigen::Matrix3d A;
+  A << 4, 2, 2, 2, 5, 3, 2, 3, 6;
+  chol.compute(A);
+  REQUIRE(chol.ok());
+  Eigen::Matrix3d L;
+  L << 2, 0, 0, 1, 2, 0, 1, 1, 2;  // worked by hand in the first test
+  CHECK(chol.factor() == L);
+  // A failed factorisation reports failure, whatever came before.
+  chol.compute(-A);
+  CHECK_FALSE(chol.ok());
+  // And the next one leaves nothing of the earlier ones: diag(9, 1, 4) = diag(3, 1, 2)².
+  chol.compute(Eigen::Vector3d(9, 1, 4).asDiagonal());
+  REQUIRE(chol.ok());
+  CHECK(chol.factor() == Eigen::Matrix3d(Eigen::Vector3d(3, 1, 2).asDiagonal()));
+  CHECK(chol.solve_lower(Eigen::Vector3d(3, 1, 2)) == Eigen::Vector3d(1, 1, 1));
+}

@@ -1,6 +1,8 @@
 #include "agrimot/core/validation.hpp"
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
@@ -115,4 +117,55 @@ TEST_CASE("validate: mean and covariance of a Gaussian") {
 
   CHECK_THROWS_AS(agrimot::validate(agrimot::Gaussian3d{}, "zero"), agrimot::InvalidArgument);
   CHECK_THROWS_WITH(agrimot::validate(bad_mean, nullptr), Contains("value mean"));
+}
+
+TEST_CASE("validate: the fast path accepts exactly what the separate checks accept") {
+  // detail::is_valid decides validate()'s common case; the require_* checks are the
+  // specification. Each case is a good Gaussian with one thing changed.
+  const auto accepted = [](const agrimot::Gaussian3d& g) {
+    try {
+      agrimot::require_finite(g.mean, "mean");
+      agrimot::require_finite(g.cov, "covariance");
+      agrimot::require_symmetric(g.cov, "covariance");
+      agrimot::require_positive_definite(g.cov, "covariance");
+      return true;
+    } catch (const agrimot::InvalidArgument&) {
+      return false;
+    }
+  };
+  const double tolerance = agrimot::default_symmetry_tolerance<double>();
+  const agrimot::Gaussian3d good{Eigen::Vector3d(0.1, -0.2, 1.5), spd()};
+  std::vector<agrimot::Gaussian3d> cases{good, agrimot::Gaussian3d{}};
+  for (int k = 0; k < 3; ++k) {
+    for (const double bad : {not_a_number, infinity, -infinity}) {
+      cases.push_back(good);
+      cases.back().mean(k) = bad;
+    }
+  }
+  for (int k = 0; k < 9; ++k) {
+    for (const double bad : {not_a_number, infinity, -infinity}) {
+      cases.push_back(good);
+      cases.back().cov(k) = bad;  // in either triangle
+    }
+  }
+  // Asymmetry at the tolerance, max |A| = 4 and A(1, 0) = 1: a difference of exactly 4·tol = 2⁻²⁴
+  // passes, the next larger double A(0, 1) fails (both differences are exact, by Sterbenz).
+  const double at_bound = 1 + tolerance * 4;
+  for (const double upper : {at_bound, std::nextafter(at_bound, 2.0), 1 + 8 * tolerance}) {
+    cases.push_back(good);
+    cases.back().cov(0, 1) = upper;
+  }
+  for (const double d22 : {2.0, 0.0, -2.0}) {
+    cases.push_back(good);
+    cases.back().cov(2, 2) = d22;
+  }
+  int valid = 0;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    CAPTURE(c);
+    const bool expected = accepted(cases[c]);
+    CHECK(agrimot::detail::is_valid(cases[c], tolerance) == expected);
+    valid += expected ? 1 : 0;
+  }
+  // The good Gaussian, the asymmetry at the bound and d22 = 2 (the good one again).
+  CHECK(valid == 3);
 }

@@ -8,6 +8,7 @@ agrimot_add_test(agrimot_track_tests
     lifecycle_test.cpp
     memory_test.cpp
     motion_test.cpp
+    probe_columns_test.cpp
     spatial_index_test.cpp)
 
 find_package(CLI11 CONFIG QUIET)

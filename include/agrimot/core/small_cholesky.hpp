@@ -19,9 +19,16 @@ class SmallCholesky {
   using Matrix = Eigen::Matrix<Scalar, n, n>;
   using Vector = Eigen::Matrix<Scalar, n, 1>;
 
-  /// Factors A; ok() tells whether A was positive definite. A NaN or inf anywhere in the lower
-  /// triangle makes a pivot non-finite or non-positive, so it is reported too.
-  explicit SmallCholesky(const Matrix& A) {
+  /// No factor yet: ok() is false until compute().
+  SmallCholesky() = default;
+  /// Factors A, as compute(A).
+  explicit SmallCholesky(const Matrix& A) { compute(A); }
+
+  /// Factors A, replacing any earlier factor; ok() tells whether A was positive definite. A NaN
+  /// or inf anywhere in the lower triangle makes a pivot non-finite or non-positive, so it is
+  /// reported too. Refactoring in place spares a container of factors a copy of each.
+  void compute(const Matrix& A) {
+    ok_ = false;
     L_.setZero();
     for (int j = 0; j < n; ++j) {
       Scalar pivot = A(j, j);
@@ -68,8 +75,8 @@ class SmallCholesky {
   }
 
  private:
-  Matrix L_;
-  Vector inverse_diagonal_;  ///< 1 / L(i, i)
+  Matrix L_ = Matrix::Zero();
+  Vector inverse_diagonal_ = Vector::Zero();  ///< 1 / L(i, i)
   bool ok_ = false;
 };
 

@@ -107,6 +107,25 @@ void check_positive_definite(const Eigen::MatrixBase<Derived>& m, const char* wh
   throw_invalid(what, part, "is not positive definite (its Cholesky factorization fails)");
 }
 
+/// Whether validate() accepts g, with the same tests: the fast path for valid input, with no
+/// branch on the entries before the factorization's. x − x is 0 for a finite x and NaN for a NaN
+/// or an inf, so one sum tells whether every entry is finite.
+template <class Scalar, int N>
+bool is_valid(const Gaussian<Scalar, N>& g, Scalar relative_tolerance) noexcept {
+  Scalar zero = 0;
+  for (int i = 0; i < N; ++i) zero += g.mean(i) - g.mean(i);
+  for (int j = 0; j < N; ++j) {
+    for (int i = 0; i < N; ++i) zero += g.cov(i, j) - g.cov(i, j);
+  }
+  if (!(zero == 0)) return false;
+  const Scalar bound = relative_tolerance * g.cov.cwiseAbs().maxCoeff();
+  bool symmetric = true;
+  for (int j = 0; j < N; ++j) {
+    for (int i = j + 1; i < N; ++i) symmetric &= std::abs(g.cov(i, j) - g.cov(j, i)) <= bound;
+  }
+  return symmetric && SmallCholesky<Scalar, N>(g.cov).ok();
+}
+
 }  // namespace detail
 
 /// Default relative tolerance of require_symmetric(): √ε of the scalar type (1.5e-8 for double,
@@ -153,6 +172,7 @@ void require_positive_definite(const Eigen::MatrixBase<Derived>& m, const char* 
 /// the cost models on every Gaussian that enters the library.
 template <class Scalar, int N>
 void validate(const Gaussian<Scalar, N>& g, const char* what) {
+  if (detail::is_valid(g, default_symmetry_tolerance<Scalar>())) return;
   detail::check_finite(g.mean, what, "mean");
   detail::check_finite(g.cov, what, "covariance");
   detail::check_symmetric(g.cov, what, "covariance", default_symmetry_tolerance<Scalar>());

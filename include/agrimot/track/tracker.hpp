@@ -218,8 +218,6 @@ class Tracker {
     assignment_.reset(static_cast<int>(detections.size()));
     for (const std::uint32_t slot : row_slot_) row_of_slot_[slot] = none;
     row_slot_.clear();
-    row_position_.clear();
-    row_llt_.clear();
     const auto cost_of = [&](int row, const DetectionType& d) {
       return detail::association_cost(config_.cost, row_position_[static_cast<std::size_t>(row)],
                                       row_llt_[static_cast<std::size_t>(row)], d.position);
@@ -249,16 +247,23 @@ class Tracker {
   std::uint32_t add_row(std::uint32_t slot) {
     TrackType& track = tracks_[position_of_[slot]];
     if constexpr (deferred) track.catch_up(model_, frame_);
-    // Built in place: a copy would read whole vectors back from the scalar stores that made them,
+    const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
+    if (row >= row_position_.size()) {
+      detail::resize_with_room(row_position_, row + std::size_t{1});
+      detail::resize_with_room(row_llt_, row + std::size_t{1});
+    }
+    // Written in place into storage kept from frame to frame: building each row anew would clear
+    // it first, and a copy would read whole vectors back from the scalar stores that made them,
     // which the store buffer cannot forward.
-    Gaussian<Scalar, 3>& predicted = row_position_.emplace_back();
+    Gaussian<Scalar, 3>& predicted = row_position_[row];
     predicted.mean = track.state().mean.template head<3>();
     predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
-    if (!row_llt_.emplace_back(predicted.cov).ok()) {
+    SmallCholesky<Scalar, 3>& llt = row_llt_[row];
+    llt.compute(predicted.cov);
+    if (!llt.ok()) {
       throw NumericalError("Tracker: track " + std::to_string(track.id()) +
                            " lost positive definiteness");
     }
-    const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
     row_of_slot_[slot] = row;
     row_slot_.push_back(slot);
     return row;
@@ -420,9 +425,9 @@ class Tracker {
 
   // Per-step scratch, kept to reuse its storage.
   detail::GatedAssignment<Scalar> assignment_;
-  std::vector<std::uint32_t> row_of_slot_;  ///< per slot: its row this frame, or none
-  std::vector<std::uint32_t> row_slot_;     ///< per row: its slot
-  std::vector<Gaussian<Scalar, 3>> row_position_;
+  std::vector<std::uint32_t> row_of_slot_;         ///< per slot: its row this frame, or none
+  std::vector<std::uint32_t> row_slot_;            ///< per row: its slot
+  std::vector<Gaussian<Scalar, 3>> row_position_;  ///< per row (entries past the rows unused)
   std::vector<SmallCholesky<Scalar, 3>> row_llt_;
   std::vector<std::uint32_t> removed_;
 };

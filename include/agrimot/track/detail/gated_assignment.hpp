@@ -11,6 +11,7 @@
 
 #include "agrimot/assign/detail/jv_solver.hpp"
 #include "agrimot/assign/detail/matching_parts.hpp"
+#include "agrimot/track/detail/bits.hpp"
 #include "agrimot/track/detail/room.hpp"
 #include "agrimot/track/gate_policy.hpp"
 
@@ -224,17 +225,6 @@ class GatedAssignment {
     for (int c = 0; c < cols_; ++c) {
       if (col_rows_[c] != 0) parent_[rows_ + c] = parent_[lowest_bit(col_rows_[c])];
     }
-  }
-
-  /// Index of the lowest set bit of m != 0.
-  static int lowest_bit(std::uint64_t m) {
-#if defined(__GNUC__)
-    return __builtin_ctzll(m);
-#else
-    int i = 0;
-    for (; (m & 1) == 0; m >>= 1) ++i;
-    return i;
-#endif
   }
 
   /// The rows in key order, once per frame: both passes use it.

@@ -14,8 +14,10 @@
 #include <Eigen/Core>
 
 #include "agrimot/core/gaussian.hpp"
+#include "agrimot/track/detail/bits.hpp"
 #include "agrimot/track/detail/cell_table.hpp"
 #include "agrimot/track/detail/frame_queue.hpp"
+#include "agrimot/track/detail/probe_columns.hpp"
 #include "agrimot/track/detail/room.hpp"
 #include "agrimot/track/detection.hpp"
 
@@ -337,6 +339,10 @@ class SpatialIndex {
       std::sort(probes_.begin(), probes_.end(),
                 [](const Probe& a, const Probe& b) { return a.code < b.code; });
     }
+    columns_.resize(probes_.size());
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      columns_.set(k, probes_[k].mean, probes_[k].reach, probes_[k].label);
+    }
   }
 
   Group group_of(std::size_t begin, std::size_t end) const noexcept {
@@ -415,34 +421,18 @@ class SpatialIndex {
   }
 
   /// The probes [begin, end) that the track in `slot`, of reach g (1 + margin) · bound, may pair
-  /// with: |d|² <= g (1 + margin) (bound + spread_of(R)), d as the cost computes it.
+  /// with: |d|² <= g (1 + margin) (bound + spread_of(R)), d as the cost computes it. The tests
+  /// come first, as bit masks, and the visits after.
   template <class Visit>
   void visit_probes(std::uint32_t slot, std::size_t begin, std::size_t end, Scalar reach,
                     Visit& visit) {
     const Record& r = records_[slot];
-    const auto passes = [&](const Probe& p) {
-      const Vector3 diff = p.mean - r.mean;  // detection mean minus track mean
-      return (p.label == r.label) & (diff.squaredNorm() <= reach + p.reach);
-    };
-    if (end - begin < 4) {
-      for (std::size_t k = begin; k < end; ++k) {
-        if (passes(probes_[k])) visit(slot, probes_[k].index);
+    for (std::size_t first = begin; first < end; first += 64) {
+      const std::size_t count = std::min<std::size_t>(64, end - first);
+      for (std::uint64_t m = columns_.passing(first, count, r.mean, r.label, reach); m != 0;
+           m &= m - 1) {
+        visit(slot, probes_[first + static_cast<std::size_t>(lowest_bit(m))].index);
       }
-      return;
-    }
-    // Over more probes the test is made for a chunk of them first, without a branch, and the
-    // pairs that pass are visited after: which probes pass is as good as random, so a branch on
-    // each would be mispredicted about as often as it is taken.
-    constexpr std::size_t chunk = 32;
-    std::array<std::uint32_t, chunk> passed;
-    for (std::size_t first = begin; first < end; first += chunk) {
-      const std::size_t last = std::min(first + chunk, end);
-      std::size_t count = 0;
-      for (std::size_t k = first; k < last; ++k) {
-        passed[count] = probes_[k].index;
-        count += static_cast<std::size_t>(passes(probes_[k]));
-      }
-      for (std::size_t i = 0; i < count; ++i) visit(slot, passed[i]);
     }
   }
 
@@ -460,7 +450,8 @@ class SpatialIndex {
   std::uint32_t wide_head_ = CellTable::none;
   FrameQueue queue_;
 
-  std::vector<Probe> probes_;  ///< per-frame scratch
+  std::vector<Probe> probes_;     ///< per-frame scratch
+  ProbeColumns<Scalar> columns_;  ///< probes_ in columns, for visit_probes
 };
 
 }  // namespace detail
