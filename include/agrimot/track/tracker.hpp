@@ -271,12 +271,14 @@ class Tracker {
 
   void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
     detail::resize_with_room(result.detection_track, detections.size());
-    for (int row = 0; row < assignment_.rows(); ++row) {
-      const int j = assignment_.col_of(row);
-      if (j < 0) continue;
+    // By detection: most detections are matched, so the test below is well predicted, where many
+    // rows are not. The order of the updates does not matter; each touches one track.
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+      const int row = assignment_.row_of(static_cast<int>(j));
+      if (row < 0) continue;
       const std::uint32_t slot = row_slot_[static_cast<std::size_t>(row)];
       TrackType& track = tracks_[position_of_[slot]];
-      track.associate(model_, detections[static_cast<std::size_t>(j)], frame_);
+      track.associate(model_, detections[j], frame_);
       if (config_.covariance_floor > 0) {
         track.floor_position_covariance(static_cast<Scalar>(config_.covariance_floor));
       }
@@ -284,7 +286,7 @@ class Tracker {
         track.confirm();
         ++confirmed_;
       }
-      result.detection_track[static_cast<std::size_t>(j)] = track.id();
+      result.detection_track[j] = track.id();
       touched(slot, track);
     }
   }

@@ -164,11 +164,13 @@ class JvSolver {
       for (int j = 0; j < nc_; ++j) {
         const double h = row[j] - v_[j];
         if constexpr (selects) {
+          // One select each, which compile to conditional moves: a nested choice became a branch.
           const bool first = h < u1;
           const bool second = h < u2;
-          j2 = first ? j1 : (second ? j : j2);
-          u2 = first ? u1 : std::min(u2, h);
+          const int j2_unless_first = second ? j : j2;
+          j2 = first ? j1 : j2_unless_first;
           j1 = first ? j : j1;
+          u2 = std::min(u2, std::max(u1, h));  // u1 if h < u1, else min(u2, h): u1 <= u2
           u1 = std::min(u1, h);
         } else if (h < u2) {
           if (h < u1) {
