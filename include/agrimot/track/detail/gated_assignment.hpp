@@ -102,19 +102,51 @@ class GatedAssignment {
   /// arrays (counting sort by component), and each node's place among its component's rows or
   /// columns in local_.
   void group_components() {
-    const int n = rows_ + cols_;
-    resize_with_room(parent_, static_cast<std::size_t>(n));
-    assign_with_room(seen_, static_cast<std::size_t>(n), char{0});
+    if (!rows_sorted_) sort_rows();
+    resize_with_room(local_, static_cast<std::size_t>(rows_ + cols_));
     if (rows_ <= 64) {
-      join_by_masks();
+      merge_masks();
+      if (row_sets_.size() == 1) {
+        group_one(row_sets_.front());
+        return;
+      }
+      parents_from_masks();
     } else {
       join_by_union_find();
     }
-    if (!rows_sorted_) sort_rows();
-    // Components are labelled in the key order of their first row; each node's local index is
-    // its rank among its component's rows (by key) or columns (by index).
+    label_components();
+  }
+
+  /// group_components() for one component, the common case under the paper model, whose rows
+  /// are the mask `rows` and whose columns are those of col_rows_ with a row: no labels, and the
+  /// component owns every active pair as they are.
+  void group_one(std::uint64_t rows) {
+    count_ = 1;
+    component_rows_.clear();
+    component_cols_.clear();
+    for (const auto& key_row : row_order_) {
+      const int x = key_row.second;
+      if (((rows >> x) & 1U) == 0) continue;
+      local_[x] = static_cast<int>(component_rows_.size());
+      component_rows_.push_back(x);
+    }
+    for (int c = 0; c < cols_; ++c) {
+      if (col_rows_[c] == 0) continue;
+      local_[rows_ + c] = static_cast<int>(component_cols_.size());
+      component_cols_.push_back(c);
+    }
+    row_first_.assign({0, static_cast<int>(component_rows_.size())});
+    col_first_.assign({0, static_cast<int>(component_cols_.size())});
+    pair_first_.assign({0, static_cast<int>(active_.size())});
+    std::swap(by_component_, active_);
+  }
+
+  /// group_components() once parent_ points each node of an active pair (seen_) at the same
+  /// node of its component. Components are labelled in the key order of their first row; each
+  /// node's local index is its rank among its component's rows (by key) or columns (by index).
+  void label_components() {
+    const int n = rows_ + cols_;
     assign_with_room(root_label_, static_cast<std::size_t>(n), -1);
-    resize_with_room(local_, static_cast<std::size_t>(n));
     row_first_.clear();
     col_first_.clear();
     pair_first_.clear();
@@ -134,17 +166,11 @@ class GatedAssignment {
     for (int x = rows_; x < n; ++x) {
       if (seen_[x]) local_[x] = col_first_[root_label_[parent_[x]]]++;
     }
-    // One component, the common case under the paper model, owns every pair as they are.
-    const bool one = count_ == 1;
-    if (one) {
-      pair_first_[0] = static_cast<int>(active_.size());
-    } else {
-      resize_with_room(pair_label_, active_.size());
-      for (std::size_t i = 0; i < active_.size(); ++i) {
-        const int label = root_label_[parent_[pairs_[active_[i]].row]];
-        pair_label_[i] = label;
-        ++pair_first_[label];
-      }
+    resize_with_room(pair_label_, active_.size());
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      const int label = root_label_[parent_[pairs_[active_[i]].row]];
+      pair_label_[i] = label;
+      ++pair_first_[label];
     }
     exclusive_prefix_sum(row_first_);
     exclusive_prefix_sum(col_first_);
@@ -161,10 +187,6 @@ class GatedAssignment {
       }
     }
     resize_with_room(by_component_, active_.size());
-    if (one) {
-      std::copy(active_.begin(), active_.end(), by_component_.begin());
-      return;
-    }
     resize_with_room(fill_, static_cast<std::size_t>(count_));
     std::copy(pair_first_.begin(), pair_first_.end() - 1, fill_.begin());
     for (std::size_t i = 0; i < active_.size(); ++i)
@@ -175,6 +197,8 @@ class GatedAssignment {
   /// component in parent_, by union-find.
   void join_by_union_find() {
     const int n = rows_ + cols_;
+    resize_with_room(parent_, static_cast<std::size_t>(n));
+    assign_with_room(seen_, static_cast<std::size_t>(n), char{0});
     for (int x = 0; x < n; ++x) parent_[x] = x;
     for (const int t : active_) {
       const int row = pairs_[t].row;
@@ -190,15 +214,13 @@ class GatedAssignment {
     for (int x = 0; x < n; ++x) parent_[x] = parent_[parent_[x]];
   }
 
-  /// As join_by_union_find, for at most 64 rows (a frame of one plant): each column's rows as a
-  /// bit mask, merged into the disjoint row sets of the components. The union-find's chains of
-  /// dependent loads and unpredictable loop exits cost more than these few word operations.
-  void join_by_masks() {
+  /// For at most 64 rows (a frame of one plant): each column's rows as a bit mask in col_rows_,
+  /// merged into the disjoint row sets of the components in row_sets_. The union-find's chains
+  /// of dependent loads and unpredictable loop exits cost more than these few word operations.
+  void merge_masks() {
     assign_with_room(col_rows_, static_cast<std::size_t>(cols_), std::uint64_t{0});
     for (const int t : active_) {
       const Pair& p = pairs_[t];
-      seen_[p.row] = 1;
-      seen_[rows_ + p.col] = 1;
       col_rows_[p.col] |= std::uint64_t{1} << p.row;
     }
     // Merging a column's rows with every set they meet keeps the sets disjoint, so a set that
@@ -218,12 +240,25 @@ class GatedAssignment {
       }
       row_sets_.push_back(merged);
     }
+  }
+
+  /// What join_by_union_find() gives, from the sets of merge_masks(): each node of a set, and
+  /// each column with rows, points at the set's lowest row.
+  void parents_from_masks() {
+    const int n = rows_ + cols_;
+    resize_with_room(parent_, static_cast<std::size_t>(n));
+    assign_with_room(seen_, static_cast<std::size_t>(n), char{0});
     for (const std::uint64_t set : row_sets_) {
       const int first = lowest_bit(set);
-      for (std::uint64_t rest = set; rest != 0; rest &= rest - 1) parent_[lowest_bit(rest)] = first;
+      for (std::uint64_t rest = set; rest != 0; rest &= rest - 1) {
+        parent_[lowest_bit(rest)] = first;
+        seen_[lowest_bit(rest)] = 1;
+      }
     }
     for (int c = 0; c < cols_; ++c) {
-      if (col_rows_[c] != 0) parent_[rows_ + c] = parent_[lowest_bit(col_rows_[c])];
+      if (col_rows_[c] == 0) continue;
+      parent_[rows_ + c] = parent_[lowest_bit(col_rows_[c])];
+      seen_[rows_ + c] = 1;
     }
   }
 
