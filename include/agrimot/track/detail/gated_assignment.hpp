@@ -266,7 +266,18 @@ class GatedAssignment {
   void sort_rows() {
     row_order_.clear();
     for (int x = 0; x < rows_; ++x) row_order_.emplace_back(key_[x], x);
-    std::sort(row_order_.begin(), row_order_.end());
+    if (rows_ > 64) {
+      std::sort(row_order_.begin(), row_order_.end());
+    } else {
+      // The tracker adds the rows of a small world model in slot order, which is nearly id
+      // order: each row out of place moves into it, and the test of the others is well
+      // predicted where a general sort's are not.
+      for (auto it = row_order_.begin(); it != row_order_.end(); ++it) {
+        if (it != row_order_.begin() && *it < *(it - 1)) {
+          std::rotate(std::upper_bound(row_order_.begin(), it, *it), it, it + 1);
+        }
+      }
+    }
     rows_sorted_ = true;
   }
 
