@@ -17,6 +17,11 @@ target_compile_definitions(agrimot_test_options INTERFACE
 # CATCH_CONFIG_MAIN from catch.hpp).
 add_library(agrimot_catch_main OBJECT catch_main.cpp)
 target_link_libraries(agrimot_catch_main PUBLIC agrimot_test_options)
+# Catch2's runner is not under test: compiled without sanitizer instrumentation, which more than
+# doubles the time of this largest of the test units (the tests themselves stay instrumented).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(agrimot_catch_main PRIVATE -fno-sanitize=all)
+endif()
 
 # Catch2 and Eigen dominate compile time: precompiled once, in an otherwise empty target, for the
 # test executables built at -O0 (those optimised in Debug builds precompile their own, since a
