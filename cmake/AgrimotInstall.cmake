@@ -7,14 +7,7 @@ include(CMakePackageConfigHelpers)
 set(AGRIMOT_INSTALL_CMAKEDIR "share/cmake/agrimot" CACHE STRING
     "Where the installed CMake package files go, relative to the prefix")
 
-set(agrimot_header_excludes "")
-foreach(part io sim)
-  string(TOUPPER ${part} upper)
-  if(NOT AGRIMOT_WITH_${upper})
-    list(APPEND agrimot_header_excludes PATTERN "${part}" EXCLUDE)
-  endif()
-endforeach()
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${agrimot_header_excludes})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # agrimot_install_component(<target> <export-set>)
 function(agrimot_install_component target export_set)
@@ -24,9 +17,8 @@ endfunction()
 
 agrimot_install_component(agrimot agrimot-targets)
 foreach(component IN LISTS AGRIMOT_COMPONENTS)
-  if(component MATCHES "^(opencv|l515|abb)$")
-    install(DIRECTORY adapters/${component}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  endif()
+  install(DIRECTORY adapters/${component}/include/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/agrimot-${component})
   agrimot_install_component(agrimot_${component} agrimot-${component}-targets)
 endforeach()
 

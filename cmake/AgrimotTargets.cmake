@@ -3,39 +3,38 @@
 
 include(GNUInstallDirs)
 
-# agrimot_interface_target(<target> <export-name> <include-root>): an INTERFACE target reached as
-# agrimot::<export-name>, its headers under <include-root> in the build tree and include/ installed.
-function(agrimot_interface_target target export_name include_root)
+# agrimot_interface_target(<target> <export-name> <include-root> <install-include-dir>): an
+# INTERFACE target reached as agrimot::<export-name>, its headers under <include-root> in the build
+# tree and under <install-include-dir> (relative to the prefix) once installed. Every component has
+# an include root of its own, so a program that links agrimot::agrimot alone cannot reach the
+# headers of io, sim or an adapter, in the build tree or installed.
+function(agrimot_interface_target target export_name include_root install_include_dir)
   add_library(${target} INTERFACE)
   add_library(agrimot::${export_name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
   target_include_directories(${target} INTERFACE
     $<BUILD_INTERFACE:${include_root}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    $<INSTALL_INTERFACE:${install_include_dir}>)
   target_compile_features(${target} INTERFACE cxx_std_17)
 endfunction()
 
-agrimot_interface_target(agrimot agrimot "${PROJECT_SOURCE_DIR}/include")
+# agrimot_component_target(<name>): the target of the component in adapters/<name>/, whose headers
+# are adapters/<name>/include/agrimot/<name>/ and install under include/agrimot-<name>/.
+function(agrimot_component_target name)
+  agrimot_interface_target(agrimot_${name} ${name} "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                           "${CMAKE_INSTALL_INCLUDEDIR}/agrimot-${name}")
+endfunction()
+
+agrimot_interface_target(agrimot agrimot "${PROJECT_SOURCE_DIR}/include" "${CMAKE_INSTALL_INCLUDEDIR}")
 target_link_libraries(agrimot INTERFACE Eigen3::Eigen)
+
+# The components, each in adapters/<name>/ with its CMakeLists.txt.
 set(AGRIMOT_COMPONENTS "")
-
-if(AGRIMOT_WITH_IO)
-  agrimot_interface_target(agrimot_io io "${PROJECT_SOURCE_DIR}/include")
-  target_link_libraries(agrimot_io INTERFACE agrimot nlohmann_json::nlohmann_json)
-  list(APPEND AGRIMOT_COMPONENTS io)
-endif()
-
-if(AGRIMOT_WITH_SIM)
-  agrimot_interface_target(agrimot_sim sim "${PROJECT_SOURCE_DIR}/include")
-  target_link_libraries(agrimot_sim INTERFACE agrimot)
-  list(APPEND AGRIMOT_COMPONENTS sim)
-endif()
-
-foreach(adapter opencv l515 abb)
-  string(TOUPPER ${adapter} upper)
+foreach(component io sim opencv l515 abb)
+  string(TOUPPER ${component} upper)
   if(AGRIMOT_WITH_${upper})
-    add_subdirectory(adapters/${adapter})
-    list(APPEND AGRIMOT_COMPONENTS ${adapter})
+    add_subdirectory(adapters/${component})
+    list(APPEND AGRIMOT_COMPONENTS ${component})
   endif()
 endforeach()
 

@@ -4,5 +4,5 @@ if(NOT TARGET nlohmann_json::nlohmann_json)
   find_package(nlohmann_json 3.10 REQUIRED)
 endif()
 
-agrimot_interface_target(agrimot_l515 l515 "${CMAKE_CURRENT_SOURCE_DIR}/include")
+agrimot_component_target(l515)
 target_link_libraries(agrimot_l515 INTERFACE agrimot nlohmann_json::nlohmann_json)

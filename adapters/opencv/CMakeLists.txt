@@ -4,5 +4,5 @@ if(NOT TARGET opencv_core OR NOT TARGET opencv_imgcodecs)
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 endif()
 
-agrimot_interface_target(agrimot_opencv opencv "${CMAKE_CURRENT_SOURCE_DIR}/include")
+agrimot_component_target(opencv)
 target_link_libraries(agrimot_opencv INTERFACE agrimot opencv_core opencv_imgcodecs)

@@ -18,10 +18,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include <agrimot/experiment/experiment_report.hpp>
-#include <agrimot/experiment/run_plants.hpp>
 #include <agrimot/io/dataset.hpp>
 #include <agrimot/sim/simulated_sequence.hpp>
+#include "experiment_report.hpp"
+#include "run_plants.hpp"
 
 #include "../common/simulation_options.hpp"
 #include "plant_files.hpp"

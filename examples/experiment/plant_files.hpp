@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include <agrimot/core/error.hpp>
-#include <agrimot/experiment/experiment_config.hpp>
-#include <agrimot/experiment/plant_run.hpp>
 #include <agrimot/io/mot_txt.hpp>
 #include <agrimot/io/ply.hpp>
 #include <agrimot/io/world_model_json.hpp>
+#include "experiment_config.hpp"
+#include "plant_run.hpp"
 
 namespace agrimot_experiment {
 

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include <agrimot/experiment/experiment_config.hpp>
-#include <agrimot/experiment/experiment_report.hpp>
 #include <agrimot/version.hpp>
+#include "experiment_config.hpp"
+#include "experiment_report.hpp"
 
 namespace agrimot_experiment {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <agrimot/experiment/experiment_config.hpp>
-#include <agrimot/experiment/experiment_report.hpp>
+#include "experiment_config.hpp"
+#include "experiment_report.hpp"
 
 namespace agrimot_experiment {
 

@@ -1,10 +1,15 @@
 #pragma once
 /// \file
-/// The whole core of agrimot (Eigen only): math, filters, assignment, tracking, perception, the
-/// dataset value types and evaluation. The experiment pipeline (<agrimot/experiment/...>) runs
-/// plants on threads and is included on its own.
-/// File formats are in <agrimot/io/...> (target agrimot::io), the synthetic greenhouse in
-/// <agrimot/sim/...> (agrimot::sim), adapters in <agrimot/opencv|l515|abb/...>.
+/// The tracker and what it is built from (Eigen only): math, motion models and the Kalman filter,
+/// the assignment solver, tracks and the Tracker. This is what a robot's world model needs, and
+/// all that including it costs.
+///
+/// The heavier parts of the core have umbrella headers of their own: <agrimot/perception.hpp>
+/// (Algorithm 1: masked points to 3D detections, sphere fits, the dataset value types) and
+/// <agrimot/eval.hpp> (counting, detection and MOT metrics). The components have their own
+/// targets and include roots: file formats in <agrimot/io/...> (agrimot::io), the synthetic
+/// greenhouse in <agrimot/sim/...> (agrimot::sim), the sensor and robot adapters in
+/// <agrimot/opencv|l515|abb/...>. docs/architecture.md maps them.
 
 #include "agrimot/version.hpp"
 
@@ -26,23 +31,3 @@
 #include "agrimot/track/track.hpp"
 #include "agrimot/track/tracker.hpp"
 #include "agrimot/track/tracker_config.hpp"
-
-#include "agrimot/perception/coco_rle.hpp"
-#include "agrimot/perception/detection2d.hpp"
-#include "agrimot/perception/lift.hpp"
-#include "agrimot/perception/mask.hpp"
-#include "agrimot/perception/point_cloud.hpp"
-#include "agrimot/perception/roi.hpp"
-#include "agrimot/perception/sensor_model.hpp"
-#include "agrimot/perception/sphere_fit.hpp"
-
-#include "agrimot/dataset/frame_record.hpp"
-#include "agrimot/dataset/pinhole_camera.hpp"
-#include "agrimot/dataset/sequence.hpp"
-#include "agrimot/dataset/sequence_source.hpp"
-
-#include "agrimot/eval/camera_counts.hpp"
-#include "agrimot/eval/counting.hpp"
-#include "agrimot/eval/detection_counts.hpp"
-#include "agrimot/eval/height_steps.hpp"
-#include "agrimot/eval/mot_metrics.hpp"

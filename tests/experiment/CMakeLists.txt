@@ -1,17 +1,15 @@
 # The paper's experiment: its pieces, the pipeline end to end on the simulated greenhouse, and the
 # agrimot-experiment / agrimot-sim tools.
-find_package(Threads REQUIRED)
 agrimot_add_test(agrimot_experiment_tests
   SOURCES
     fruit_matching_test.cpp
     voxel_cloud_test.cpp
     oracle_run_test.cpp
     noisy_run_test.cpp
-  LIBS agrimot::sim Threads::Threads
+  LIBS agrimot_experiment_driver
   OPTIMIZED)
 
-find_package(CLI11 CONFIG QUIET)
-if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO AND AGRIMOT_WITH_SIM)
+if(TARGET agrimot-experiment)
   agrimot_add_test(agrimot_experiment_cli_tests SOURCES agrimot_experiment_cli_test.cpp
     LIBS agrimot::io)
   target_compile_definitions(agrimot_experiment_cli_tests PRIVATE

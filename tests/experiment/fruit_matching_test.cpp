@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "agrimot/core/error.hpp"
-#include "agrimot/experiment/fruit_matching.hpp"
+#include "experiment/fruit_matching.hpp"
 
 using agrimot::match_fruits;
 using Eigen::Vector3d;

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "agrimot/eval/hota.hpp"
-#include "agrimot/experiment/experiment_report.hpp"
-#include "agrimot/experiment/plant_run.hpp"
-#include "agrimot/experiment/run_plants.hpp"
 #include "agrimot/sim/simulated_sequence.hpp"
+#include "experiment/experiment_report.hpp"
+#include "experiment/plant_run.hpp"
+#include "experiment/run_plants.hpp"
 
 namespace {
 

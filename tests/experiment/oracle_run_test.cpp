@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "agrimot/eval/height_steps.hpp"
-#include "agrimot/experiment/experiment_report.hpp"
-#include "agrimot/experiment/plant_run.hpp"
 #include "agrimot/sim/simulated_sequence.hpp"
+#include "experiment/experiment_report.hpp"
+#include "experiment/plant_run.hpp"
 
 namespace {
 

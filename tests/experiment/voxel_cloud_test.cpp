@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "agrimot/core/error.hpp"
-#include "agrimot/experiment/voxel_cloud.hpp"
+#include "experiment/voxel_cloud.hpp"
 
 using agrimot::VoxelCloud;
 using Eigen::Vector3d;

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "agrimot/track/track.hpp"
+#include "agrimot/track/track_id.hpp"
 
 namespace agrimot {
 

@@ -13,11 +13,9 @@
 #include "agrimot/filter/kalman.hpp"
 #include "agrimot/track/detail/deferred_prediction.hpp"
 #include "agrimot/track/detection.hpp"
+#include "agrimot/track/track_id.hpp"
 
 namespace agrimot {
-
-/// Stable identity of a track: positive, increasing in order of birth, never reused.
-using TrackId = std::uint64_t;
 
 /// Lifecycle stage (paper §2.4.2): a track is tentative until it has been associated on n_init
 /// consecutive frames after its birth; only confirmed tracks belong to the reported world model.

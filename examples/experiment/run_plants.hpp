@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "agrimot/dataset/sequence_source.hpp"
-#include "agrimot/experiment/experiment_config.hpp"
-#include "agrimot/experiment/plant_run.hpp"
+#include "experiment_config.hpp"
+#include "plant_run.hpp"
 
 namespace agrimot {
 

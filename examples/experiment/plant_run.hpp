@@ -23,12 +23,12 @@
 #include "agrimot/eval/frame_boxes.hpp"
 #include "agrimot/eval/height_steps.hpp"
 #include "agrimot/eval/mot_sequence.hpp"
-#include "agrimot/experiment/experiment_config.hpp"
-#include "agrimot/experiment/fruit_matching.hpp"
-#include "agrimot/experiment/voxel_cloud.hpp"
 #include "agrimot/perception/lift.hpp"
 #include "agrimot/perception/roi.hpp"
 #include "agrimot/track/tracker.hpp"
+#include "experiment_config.hpp"
+#include "fruit_matching.hpp"
+#include "voxel_cloud.hpp"
 
 namespace agrimot {
 

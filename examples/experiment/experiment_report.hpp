@@ -13,8 +13,8 @@
 #include "agrimot/core/error.hpp"
 #include "agrimot/eval/detection_counts.hpp"
 #include "agrimot/eval/height_steps.hpp"
-#include "agrimot/experiment/experiment_config.hpp"
-#include "agrimot/experiment/plant_run.hpp"
+#include "experiment_config.hpp"
+#include "plant_run.hpp"
 
 namespace agrimot {
 
