@@ -25,6 +25,9 @@ struct ConstantPosition {
   /// tracker uses 1e-3.
   Scalar q = Scalar(1e-3);
 
+  /// Sets q: what TrackerConfig::process_noise means for this model (validated by Q()).
+  void set_process_noise(Scalar variance_per_step) noexcept { q = variance_per_step; }
+
   /// Identity: the objects do not move. dt is not used but must be finite and ≥ 0
   /// (InvalidArgument otherwise), like for every model.
   StateMatrix F(Scalar dt) const {

@@ -28,6 +28,10 @@ struct ConstantVelocity {
   /// Variance of each velocity component of a new track (m²/s²); finite and ≥ 0.
   Scalar initial_velocity_var = Scalar(1e-2);
 
+  /// Sets acceleration_psd: what TrackerConfig::process_noise means for this model (validated by
+  /// Q()).
+  void set_process_noise(Scalar psd) noexcept { acceleration_psd = psd; }
+
   /// [I dt I; 0 I]. Throws InvalidArgument for a negative or non-finite dt.
   StateMatrix F(Scalar dt) const {
     require_non_negative(dt, "ConstantVelocity: dt");

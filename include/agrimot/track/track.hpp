@@ -21,7 +21,7 @@ namespace agrimot {
 /// consecutive frames after its birth; only confirmed tracks belong to the reported world model.
 enum class TrackStatus : std::uint8_t { tentative, confirmed };
 
-template <class Scalar, class Model>
+template <class Model>
 class Tracker;
 
 /// A tracked object. The motion model's state must hold the 3D position in its first three
@@ -30,9 +30,12 @@ class Tracker;
 /// The lifecycle counters are kept as frame numbers (birth, last association, and `now`, the frame
 /// the state has been predicted to), so a track that nobody looks at needs no work per frame; the
 /// tracker brings a track up to date before it hands it out.
-template <class Scalar, class Model>
+template <class Model>
 class Track {
  public:
+  /// The scalar of the motion model's state, float or double.
+  using Scalar = typename Model::ScalarType;
+  /// The filter state: a Gaussian over the model's state.
   using State = Gaussian<Scalar, Model::state_dim>;
 
   /// A new track from an unassociated detection: the state starts from the detection's Gaussian.
@@ -76,7 +79,7 @@ class Track {
   std::int64_t last_frame() const noexcept { return last_frame_; }
 
  private:
-  friend class Tracker<Scalar, Model>;
+  friend class Tracker<Model>;
 
   /// Moves the state one frame forward in time.
   void predict(const Model& model, Scalar dt) {

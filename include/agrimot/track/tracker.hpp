@@ -8,18 +8,21 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <vector>
 
+#include "agrimot/core/detail/vector_headroom.hpp"
 #include "agrimot/core/error.hpp"
 #include "agrimot/core/small_cholesky.hpp"
 #include "agrimot/core/validation.hpp"
 #include "agrimot/filter/constant_position.hpp"
 #include "agrimot/filter/constant_velocity.hpp"
+#include "agrimot/filter/motion_model.hpp"
 #include "agrimot/track/cost_model.hpp"
+#include "agrimot/track/detail/catch_up_lock.hpp"
 #include "agrimot/track/detail/deferred_prediction.hpp"
 #include "agrimot/track/detail/gated_assignment.hpp"
-#include "agrimot/track/detail/room.hpp"
 #include "agrimot/track/detail/spatial_index.hpp"
 #include "agrimot/track/detection.hpp"
 #include "agrimot/track/frame_result.hpp"
@@ -29,15 +32,6 @@
 namespace agrimot {
 
 namespace detail {
-
-template <class Scalar, int N>
-void set_process_noise(ConstantPosition<Scalar, N>& model, Scalar q) {
-  model.q = q;
-}
-template <class Scalar, int N>
-void set_process_noise(ConstantVelocity<Scalar, N>& model, Scalar psd) {
-  model.acceleration_psd = psd;
-}
 
 inline void check_config(const TrackerConfig& c) {
   const auto fail = [](const char* what) {
@@ -61,26 +55,44 @@ inline void check_config(const TrackerConfig& c) {
 }  // namespace detail
 
 /// Multi-object tracker over 3D detections. `Model` is a motion model policy (ConstantPosition for
-/// static fruit, ConstantVelocity for moving objects) whose state starts with the 3D position.
+/// static fruit, ConstantVelocity for moving objects, or a type of your own) whose state starts
+/// with the 3D position; its requirements are listed in filter/motion_model.hpp and checked, each
+/// with a sentence, when the tracker is instantiated. The scalar (float or double) is the model's.
 ///
 /// The cost of a frame does not grow with the tracks far from the camera (docs/performance.md):
 /// with a model whose prediction can be deferred, a track is predicted only when it is costed or
 /// read, the spatial index finds the tracks that can pass the gate with each detection, and the
 /// lifecycle needs no pass over all tracks. The world model is the same, to the last bit, as that
 /// of a tracker that predicts and costs every track on every frame (TrackerConfig::spatial_index).
-template <class Scalar, class Model>
+///
+/// Const members (tracks(), find(), confirmed_count(), ...) may run concurrently with each other
+/// on several threads, as for the standard library's containers; step() must not run
+/// concurrently with any other member.
+template <class Model>
 class Tracker {
+  static_assert(detail::TrackerModelRequirements<Model>::checked);
+  // A model that fails the requirements is replaced here by one that meets them, so that the
+  // sentences above are the only errors.
+  using CheckedModel = detail::TrackerModelOr<Model, ConstantPosition<double, 3>>;
+
  public:
-  using TrackType = Track<Scalar, Model>;
+  /// The motion model.
+  using ModelType = Model;
+  /// The scalar of positions, covariances and stamps: the model's.
+  using Scalar = typename CheckedModel::ScalarType;
+  /// One object of the world model.
+  using TrackType = Track<CheckedModel>;
+  /// What step() takes.
   using DetectionType = Detection<Scalar>;
 
-  /// A tracker whose motion model takes its process noise from `config`.
+  /// A tracker whose motion model is default-constructed and given config.process_noise through
+  /// Model::set_process_noise (a model without that member is built with the constructor below).
   explicit Tracker(const TrackerConfig& config = TrackerConfig::paper())
       : Tracker(config, model_from(config)) {}
 
   /// A tracker with an explicitly configured motion model (config.process_noise is not used).
   /// Throws InvalidArgument for a bad configuration or a model with bad noise parameters.
-  Tracker(const TrackerConfig& config, const Model& model)
+  Tracker(const TrackerConfig& config, const CheckedModel& model)
       : config_(checked(config)),
         model_(model),
         index_(static_cast<Scalar>(std::max(config.gate, config.recovery_gate)),
@@ -122,32 +134,46 @@ class Tracker {
 
   /// The world model: every live track (tentative and confirmed), in increasing id order. The first
   /// call after a step brings every track not touched by it up to date (O(tracks)); tracks far
-  /// from the camera are not predicted on each frame but here, with the same numbers. Like every
-  /// member of Tracker, it must not run concurrently with another call on the same tracker.
-  const std::vector<TrackType>& tracks() const noexcept {
+  /// from the camera are not predicted on each frame but here, with the same numbers.
+  ///
+  /// Safe to call from several threads at once (with each other and with find()): bringing the
+  /// tracks up to date is done under a lock, once per frame, and a track already up to date is
+  /// never written, so what one reader holds is not changed by another.
+  const std::vector<TrackType>& tracks() const {
     if constexpr (deferred) {
-      if (synced_frame_ != frame_) {
-        for (auto& track : tracks_) track.catch_up(model_, frame_);
-        synced_frame_ = frame_;
+      if (catch_up_.synced_frame() != frame_) {
+        const std::lock_guard<std::mutex> lock(catch_up_.mutex());
+        if (catch_up_.synced_frame() != frame_) {
+          for (auto& track : tracks_) track.catch_up(model_, frame_);
+          catch_up_.set_synced(frame_);
+        }
       }
     }
     return tracks_;
   }
 
-  /// The live track with this id, brought up to date, or null (O(log tracks)).
-  const TrackType* find(TrackId id) const noexcept {
+  /// The live track with this id, brought up to date, or null (O(log tracks)). Safe to call from
+  /// several threads at once, like tracks().
+  const TrackType* find(TrackId id) const {
     const auto it = std::lower_bound(tracks_.begin(), tracks_.end(), id,
                                      [](const TrackType& t, TrackId key) { return t.id() < key; });
     if (it == tracks_.end() || it->id() != id) return nullptr;
-    if constexpr (deferred) it->catch_up(model_, frame_);
+    if constexpr (deferred) {
+      if (catch_up_.synced_frame() != frame_) {
+        const std::lock_guard<std::mutex> lock(catch_up_.mutex());
+        it->catch_up(model_, frame_);
+      }
+    }
     return &*it;
   }
 
   /// Number of confirmed tracks: the world model's object count.
   std::size_t confirmed_count() const noexcept { return confirmed_; }
 
+  /// The configuration the tracker was built with.
   const TrackerConfig& config() const noexcept { return config_; }
-  const Model& model() const noexcept { return model_; }
+  /// The motion model, with its noise parameters.
+  const CheckedModel& model() const noexcept { return model_; }
   /// Frames processed so far.
   std::int64_t frame() const noexcept { return frame_; }
 
@@ -164,7 +190,7 @@ class Tracker {
   }
 
  private:
-  static constexpr bool deferred = detail::DeferredPrediction<Model>::available;
+  static constexpr bool deferred = detail::DeferredPrediction<CheckedModel>::available;
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
   static const TrackerConfig& checked(const TrackerConfig& config) {
@@ -172,15 +198,21 @@ class Tracker {
     return config;
   }
 
-  static Model model_from(const TrackerConfig& config) {
-    Model model;
-    detail::set_process_noise(model, static_cast<Scalar>(config.process_noise));
+  static CheckedModel model_from(const TrackerConfig& config) {
+    static_assert(has_set_process_noise_v<CheckedModel>,
+                  "Tracker(config) gives config.process_noise to the motion model through "
+                  "`void set_process_noise(ScalarType)`: give the model that member, or build the "
+                  "tracker with Tracker(config, model).");
+    CheckedModel model;
+    if constexpr (has_set_process_noise_v<CheckedModel>) {
+      model.set_process_noise(static_cast<Scalar>(config.process_noise));
+    }
     return model;
   }
 
-  static Scalar noise_per_step(const Model& model) {
+  static Scalar noise_per_step(const CheckedModel& model) {
     if constexpr (deferred) {
-      return detail::DeferredPrediction<Model>::noise_per_step(model);
+      return detail::DeferredPrediction<CheckedModel>::noise_per_step(model);
     } else {
       return Scalar(0);
     }
@@ -249,8 +281,8 @@ class Tracker {
     if constexpr (deferred) track.catch_up(model_, frame_);
     const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
     if (row >= row_position_.size()) {
-      detail::resize_with_room(row_position_, row + std::size_t{1});
-      detail::resize_with_room(row_llt_, row + std::size_t{1});
+      detail::resize_with_headroom(row_position_, row + std::size_t{1});
+      detail::resize_with_headroom(row_llt_, row + std::size_t{1});
     }
     // Written in place into storage kept from frame to frame: building each row anew would clear
     // it first, and a copy would read whole vectors back from the scalar stores that made them,
@@ -270,11 +302,11 @@ class Tracker {
   }
 
   void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
-    detail::resize_with_room(result.detection_track, detections.size());
+    detail::resize_with_headroom(result.detection_track, detections.size());
     // By detection: most detections are matched, so the test below is well predicted, where many
     // rows are not. The order of the updates does not matter; each touches one track.
     for (std::size_t j = 0; j < detections.size(); ++j) {
-      const int row = assignment_.row_of(static_cast<int>(j));
+      const int row = assignment_.col_to_row(static_cast<int>(j));
       if (row < 0) continue;
       const std::uint32_t slot = row_slot_[static_cast<std::size_t>(row)];
       TrackType& track = tracks_[position_of_[slot]];
@@ -366,7 +398,7 @@ class Tracker {
     const TrackStatus status =
         config_.n_init == 0 ? TrackStatus::confirmed : TrackStatus::tentative;
     for (std::size_t j = 0; j < detections.size(); ++j) {
-      if (assignment_.row_of(static_cast<int>(j)) != -1) continue;
+      if (assignment_.col_to_row(static_cast<int>(j)) != -1) continue;
       const std::uint32_t slot = new_slot();
       position_of_[slot] = static_cast<std::uint32_t>(tracks_.size());
       slot_of_.push_back(slot);
@@ -406,10 +438,11 @@ class Tracker {
   };
 
   TrackerConfig config_;
-  Model model_;
-  /// In id order. Mutable: reading brings deferred predictions up to date (tracks(), find()).
+  CheckedModel model_;
+  /// In id order. Mutable: reading brings deferred predictions up to date (tracks(), find()),
+  /// under catch_up_'s lock.
   mutable std::vector<TrackType> tracks_;
-  mutable std::int64_t synced_frame_ = 0;
+  mutable detail::CatchUpLock catch_up_;
   TrackId next_id_ = 1;
   std::int64_t frame_ = 0;
   Scalar last_stamp_ = 0;
@@ -435,8 +468,12 @@ class Tracker {
 };
 
 /// Tracker of static objects (fruit) in double precision: the paper's world model.
-using Tracker3d = Tracker<double, ConstantPosition<double, 3>>;
+using Tracker3d = Tracker<ConstantPosition<double, 3>>;
+/// Tracker of static objects in single precision, for memory-bound world models.
+using Tracker3f = Tracker<ConstantPosition<float, 3>>;
 /// Tracker of moving objects with a constant-velocity model.
-using TrackerCv3d = Tracker<double, ConstantVelocity<double, 3>>;
+using TrackerCv3d = Tracker<ConstantVelocity<double, 3>>;
+/// Tracker of moving objects with a constant-velocity model, in single precision.
+using TrackerCv3f = Tracker<ConstantVelocity<float, 3>>;
 
 }  // namespace agrimot

@@ -17,8 +17,8 @@ inline const char* to_string(TrackStatus status) {
 }
 
 /// One track as a JSON object.
-template <class Scalar, class Model>
-nlohmann::json track_to_json(const Track<Scalar, Model>& track) {
+template <class Model>
+nlohmann::json track_to_json(const Track<Model>& track) {
   const auto p = track.position();
   nlohmann::json cov = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) {
@@ -35,8 +35,8 @@ nlohmann::json track_to_json(const Track<Scalar, Model>& track) {
 }
 
 /// Every track of a world model (tentative ones included, with their status).
-template <class Scalar, class Model>
-nlohmann::json world_model_to_json(const std::vector<Track<Scalar, Model>>& tracks) {
+template <class Model>
+nlohmann::json world_model_to_json(const std::vector<Track<Model>>& tracks) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& track : tracks) list.push_back(track_to_json(track));
   return {{"tracks", list}};
