@@ -54,7 +54,7 @@ function(agrimot_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(layer core filter assign track perception eval dataset adapters)
+foreach(layer core filter assign track perception eval dataset adapters layout)
   add_subdirectory(${layer})
 endforeach()
 option(AGRIMOT_BUILD_DOCS_TESTS "Compile and run every C++ block of README.md and docs/*.md" ON)
