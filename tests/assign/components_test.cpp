@@ -48,7 +48,8 @@ Optimum whole_solve(const Eigen::MatrixXd& c) {
       transposed ? Eigen::MatrixXd(c.transpose()) : c;
   const int rows = static_cast<int>(m.rows());
   const int cols = static_cast<int>(m.cols());
-  agrimot::detail::SubproblemSolver solver(rows, cols);
+  agrimot::detail::SubproblemSolver solver;
+  solver.reset(rows, cols);
   solver.solve_oriented(m.data(), {nullptr, rows}, {nullptr, cols}, false, false);
   const Assignment a = solver.finish(false);
   return {pairs(a), a.total_cost};
@@ -118,17 +119,19 @@ TEST_CASE("a maximum matching splits rows and columns into completely assignable
       1, inf, inf, inf,   //
       1, 1, inf, inf,     //
       inf, 1, 1, 1;
-  const int col_of_row[4] = {0, -1, 1, 2};
-  MatchingPart row_part[4];
-  MatchingPart col_part[4];
-  agrimot::detail::split_by_maximum_matching(c.data(), 4, 4, col_of_row, row_part, col_part);
+  const int row_to_col[4] = {0, -1, 1, 2};
+  agrimot::detail::MatchingSplit split;
+  split.split(c.data(), 4, 4, row_to_col);
+  std::vector<MatchingPart> row_part, col_part;
+  for (int k = 0; k < 4; ++k) {
+    row_part.push_back(split.row_part(k));
+    col_part.push_back(split.col_part(k));
+  }
   using agrimot::detail::perfect;
   using agrimot::detail::surplus_cols;
   using agrimot::detail::surplus_rows;
-  CHECK(std::vector<MatchingPart>(row_part, row_part + 4) ==
-        std::vector<MatchingPart>{surplus_rows, surplus_rows, perfect, surplus_cols});
-  CHECK(std::vector<MatchingPart>(col_part, col_part + 4) ==
-        std::vector<MatchingPart>{surplus_rows, perfect, surplus_cols, surplus_cols});
+  CHECK(row_part == std::vector<MatchingPart>{surplus_rows, surplus_rows, perfect, surplus_cols});
+  CHECK(col_part == std::vector<MatchingPart>{surplus_rows, perfect, surplus_cols, surplus_cols});
 }
 
 TEST_CASE("JvSolver answers the same with and without the gated hint", "[assign][components]") {

@@ -95,7 +95,7 @@ void reference_pass(const Problem& p, double gate, GatePolicy policy, std::vecto
 TEST_CASE("the assignment passes of the tracker answer as solve_assignment does, ties included") {
   std::mt19937 rng(2027);
   std::uniform_int_distribution<int> small(1, 12);
-  std::uniform_int_distribution<int> large(50, 90);     // beyond 64 rows: the union-find path
+  std::uniform_int_distribution<int> large(50, 90);     // beyond 64 rows: sorted, not inserted
   agrimot::detail::GatedAssignment<double> assignment;  // reused, as in the tracker
   for (int trial = 0; trial < 600; ++trial) {
     const bool big = trial % 10 == 9;
@@ -124,10 +124,11 @@ TEST_CASE("the assignment passes of the tracker answer as solve_assignment does,
     const auto check_same = [&] {
       for (int t = 0; t < rows; ++t) {
         const int row = row_of[static_cast<std::size_t>(t)];
-        CHECK((row < 0 ? -1 : assignment.col_of(row)) == row_match[static_cast<std::size_t>(t)]);
+        CHECK((row < 0 ? -1 : assignment.row_to_col(row)) ==
+              row_match[static_cast<std::size_t>(t)]);
       }
       for (int c = 0; c < cols; ++c) {
-        const int row = assignment.row_of(c);
+        const int row = assignment.col_to_row(c);
         CHECK((row < 0 ? -1 : track_of[static_cast<std::size_t>(row)]) ==
               col_match[static_cast<std::size_t>(c)]);
       }

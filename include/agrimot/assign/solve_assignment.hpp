@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <numeric>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -16,6 +15,7 @@
 #include "agrimot/assign/assignment.hpp"
 #include "agrimot/assign/detail/components.hpp"
 #include "agrimot/assign/detail/cost_check.hpp"
+#include "agrimot/assign/detail/sparse_solver.hpp"
 #include "agrimot/assign/detail/subproblem_solver.hpp"
 #include "agrimot/assign/sparse_cost.hpp"
 #include "agrimot/core/error.hpp"
@@ -60,7 +60,8 @@ inline void join_allowed_pairs(const double* c, int rows, int cols, bool transpo
 /// `transposed`). Without forbidden pairs it is one sub-problem; with them, each connected
 /// component of the allowed pairs is one, so gated scenes cost far less than dense ones.
 inline Assignment solve_oriented_dense(const double* c, int rows, int cols, bool transposed) {
-  SubproblemSolver solver(rows, cols);
+  SubproblemSolver solver;
+  solver.reset(rows, cols);
   if (all_ordinary(c, static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols))) {
     solver.solve_oriented(c, {nullptr, rows}, {nullptr, cols}, false, false);
     return solver.finish(transposed);
@@ -70,7 +71,7 @@ inline Assignment solve_oriented_dense(const double* c, int rows, int cols, bool
   for (int k = 0; k < components.count(); ++k) {
     const IndexSpan sub_rows = components.rows(k);
     const IndexSpan sub_cols = components.cols(k);
-    solver.solve(sub_rows, sub_cols, [&](const SubMatrix& sub) {
+    solver.solve(sub_rows, sub_cols, false, [&](const SubMatrix& sub) {
       for (int a = 0; a < sub_rows.size(); ++a) {
         const double* row =
             c + static_cast<std::size_t>(sub_rows[a]) * static_cast<std::size_t>(cols);
@@ -79,31 +80,6 @@ inline Assignment solve_oriented_dense(const double* c, int rows, int cols, bool
     });
   }
   return solver.finish(transposed);
-}
-
-/// Components of the allowed entries of `cost`, checking every entry; `allowed` receives the
-/// positions of the entries that are not forbidden.
-inline void join_allowed_entries(const SparseCost& cost, BipartiteComponents& components,
-                                 std::vector<int>& allowed) {
-  if (cost.rows < 0 || cost.cols < 0) {
-    throw InvalidArgument("solve_assignment: SparseCost has a negative size");
-  }
-  components.reset(cost.rows, cost.cols);
-  allowed.clear();
-  allowed.reserve(cost.entries.size());
-  for (std::size_t t = 0; t < cost.entries.size(); ++t) {
-    const SparseCost::Entry& e = cost.entries[t];
-    if (e.row < 0 || e.row >= cost.rows || e.col < 0 || e.col >= cost.cols) {
-      throw InvalidArgument("solve_assignment: SparseCost entry (" + std::to_string(e.row) + ", " +
-                            std::to_string(e.col) + ") is outside the " +
-                            std::to_string(cost.rows) + " x " + std::to_string(cost.cols) +
-                            " matrix");
-    }
-    if (is_forbidden(e.cost, e.row, e.col)) continue;
-    components.join(e.row, e.col);
-    allowed.push_back(static_cast<int>(t));
-  }
-  components.group();
 }
 
 }  // namespace detail
@@ -147,36 +123,22 @@ Assignment solve_assignment(const Eigen::MatrixBase<D>& cost) {
 /// rows x cols. Throws InvalidArgument for negative sizes, indices out of range, a pair listed
 /// twice, and entries that solve_assignment(dense) rejects.
 inline Assignment solve_assignment(const SparseCost& cost) {
-  detail::BipartiteComponents components;
-  std::vector<int> allowed;
-  detail::join_allowed_entries(cost, components, allowed);
-  // Allowed entries grouped by component (counting sort): component k owns
-  // by_component[first[k] .. first[k + 1]).
-  const auto component_of = [&](int t) { return components.component_of_row(cost.entries[t].row); };
-  std::vector<int> first(static_cast<std::size_t>(components.count()) + 1, 0);
-  for (const int t : allowed) ++first[component_of(t) + 1];
-  std::partial_sum(first.begin(), first.end(), first.begin());
-  std::vector<int> by_component(allowed.size());
-  std::vector<int> next(first.begin(), first.end() - 1);
-  for (const int t : allowed) by_component[next[component_of(t)]++] = t;
-
-  detail::SubproblemSolver solver(cost.rows, cost.cols);
-  for (int k = 0; k < components.count(); ++k) {
-    solver.solve(components.rows(k), components.cols(k), [&](const detail::SubMatrix& sub) {
-      constexpr double inf = std::numeric_limits<double>::infinity();
-      sub.fill(inf);
-      for (int s = first[k]; s < first[k + 1]; ++s) {
-        const SparseCost::Entry& e = cost.entries[by_component[s]];
-        double& cell = sub(components.local_row(e.row), components.local_col(e.col));
-        if (cell < inf) {
-          throw InvalidArgument("solve_assignment: SparseCost lists pair (" +
-                                std::to_string(e.row) + ", " + std::to_string(e.col) + ") twice");
-        }
-        cell = e.cost;
-      }
-    });
+  if (cost.rows < 0 || cost.cols < 0) {
+    throw InvalidArgument("solve_assignment: SparseCost has a negative size");
   }
-  return solver.finish(false);
+  detail::SparseSolver solver;
+  solver.reset(cost.rows, cost.cols, false);
+  for (const SparseCost::Entry& e : cost.entries) {
+    if (e.row < 0 || e.row >= cost.rows || e.col < 0 || e.col >= cost.cols) {
+      throw InvalidArgument("solve_assignment: SparseCost entry (" + std::to_string(e.row) + ", " +
+                            std::to_string(e.col) + ") is outside the " +
+                            std::to_string(cost.rows) + " x " + std::to_string(cost.cols) +
+                            " matrix");
+    }
+    if (!detail::is_forbidden(e.cost, e.row, e.col)) solver.add(e.row, e.col, e.cost);
+  }
+  solver.solve();
+  return solver.finish();
 }
 
 }  // namespace agrimot

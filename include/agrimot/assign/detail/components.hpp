@@ -2,8 +2,15 @@
 /// \file
 /// Connected components of the bipartite graph of allowed (row, column) pairs.
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "agrimot/core/detail/int_index.hpp"
+#include "agrimot/core/detail/lowest_bit.hpp"
+#include "agrimot/core/detail/vector_headroom.hpp"
 
 namespace agrimot {
 namespace detail {
@@ -13,68 +20,85 @@ struct IndexSpan {
   const int* first;
   int count;
 
+  /// Number of indices.
   int size() const { return count; }
+  /// The k-th index.
   int operator[](int k) const { return first != nullptr ? first[k] : k; }
 };
 
-/// Union–find over rows and columns, joined by allowed pairs; then each component's rows and
-/// columns in increasing order. Rows and columns with no allowed pair belong to no component.
+/// The components of rows and columns joined by allowed pairs (by union–find, or by bit masks
+/// with at most 64 rows); then each component's rows and columns in increasing order. Rows and
+/// columns with no allowed pair belong to no component. Storage persists, so a reused object
+/// allocates only when a problem outgrows earlier ones.
 class BipartiteComponents {
  public:
   /// Starts over with `rows` rows and `cols` columns, none joined.
   void reset(int rows, int cols) {
-    nr_ = rows;
-    const int n = rows + cols;
-    parent_.resize(n);
-    size_.assign(n, 1);
-    for (int x = 0; x < n; ++x) parent_[x] = x;
+    rows_count_ = rows;
+    const auto n = static_cast<std::size_t>(rows) + static_cast<std::size_t>(cols);
+    nodes_ = static_cast<int>(n);
+    by_masks_ = rows <= 64;
+    if (by_masks_) {
+      assign_with_headroom(col_rows_, static_cast<std::size_t>(cols), std::uint64_t{0});
+      return;
+    }
+    resize_with_headroom(parent_, n);
+    assign_with_headroom(size_, n, 1);
+    for (std::size_t x = 0; x < n; ++x) parent_[x] = static_cast<int>(x);
   }
 
   /// Records that (row, col) is an allowed pair.
   void join(int row, int col) {
+    if (by_masks_) {
+      at(col_rows_, col) |= std::uint64_t{1} << row;
+      return;
+    }
     int a = find(row);
-    int b = find(nr_ + col);
+    int b = find(rows_count_ + col);
     if (a == b) return;
-    if (size_[a] < size_[b]) std::swap(a, b);
-    parent_[b] = a;
-    size_[a] += size_[b];
+    if (at(size_, a) < at(size_, b)) std::swap(a, b);
+    at(parent_, b) = a;
+    at(size_, a) += at(size_, b);
   }
 
   /// Groups rows and columns by component; call once after the last join().
   void group() {
-    const int n = static_cast<int>(parent_.size());
-    std::vector<int> id(n, -1);
-    component_.assign(n, -1);
+    const int n = nodes_;
+    assign_with_headroom(component_, static_cast<std::size_t>(n), -1);
     count_ = 0;
-    for (int x = 0; x < n; ++x) {
-      const int r = find(x);
-      if (size_[r] == 1) continue;
-      if (id[r] < 0) id[r] = count_++;
-      component_[x] = id[r];
+    if (by_masks_) {
+      label_by_masks();
+    } else {
+      label_by_union_find();
     }
-    row_offsets_.assign(count_ + 1, 0);
-    col_offsets_.assign(count_ + 1, 0);
+    const auto offsets = static_cast<std::size_t>(count_) + 1;
+    assign_with_headroom(row_offsets_, offsets, 0);
+    assign_with_headroom(col_offsets_, offsets, 0);
     for (int x = 0; x < n; ++x) {
-      if (component_[x] >= 0) ++(x < nr_ ? row_offsets_ : col_offsets_)[component_[x] + 1];
+      const int k = at(component_, x);
+      if (k >= 0) ++at(x < rows_count_ ? row_offsets_ : col_offsets_, k + 1);
     }
     for (int k = 0; k < count_; ++k) {
-      row_offsets_[k + 1] += row_offsets_[k];
-      col_offsets_[k + 1] += col_offsets_[k];
+      at(row_offsets_, k + 1) += at(row_offsets_, k);
+      at(col_offsets_, k + 1) += at(col_offsets_, k);
     }
-    rows_.resize(row_offsets_[count_]);
-    cols_.resize(col_offsets_[count_]);
-    local_.assign(n, -1);
-    std::vector<int> row_fill(row_offsets_.begin(), row_offsets_.end() - 1);
-    std::vector<int> col_fill(col_offsets_.begin(), col_offsets_.end() - 1);
+    resize_with_headroom(rows_, static_cast<std::size_t>(row_offsets_.back()));
+    resize_with_headroom(cols_, static_cast<std::size_t>(col_offsets_.back()));
+    resize_with_headroom(local_, static_cast<std::size_t>(n));
+    // The nodes in increasing order, each appended to its component's rows or columns.
+    resize_with_headroom(row_fill_, static_cast<std::size_t>(count_));
+    resize_with_headroom(col_fill_, static_cast<std::size_t>(count_));
+    std::copy(row_offsets_.begin(), row_offsets_.end() - 1, row_fill_.begin());
+    std::copy(col_offsets_.begin(), col_offsets_.end() - 1, col_fill_.begin());
     for (int x = 0; x < n; ++x) {
-      const int k = component_[x];
+      const int k = at(component_, x);
       if (k < 0) continue;
-      if (x < nr_) {
-        local_[x] = row_fill[k] - row_offsets_[k];
-        rows_[row_fill[k]++] = x;
+      if (x < rows_count_) {
+        at(local_, x) = at(row_fill_, k) - at(row_offsets_, k);
+        at(rows_, at(row_fill_, k)++) = x;
       } else {
-        local_[x] = col_fill[k] - col_offsets_[k];
-        cols_[col_fill[k]++] = x - nr_;
+        at(local_, x) = at(col_fill_, k) - at(col_offsets_, k);
+        at(cols_, at(col_fill_, k)++) = x - rows_count_;
       }
     }
   }
@@ -83,32 +107,81 @@ class BipartiteComponents {
   int count() const { return count_; }
   /// Rows of component k, increasing.
   IndexSpan rows(int k) const {
-    return {rows_.data() + row_offsets_[k], row_offsets_[k + 1] - row_offsets_[k]};
+    return {rows_.data() + at(row_offsets_, k), at(row_offsets_, k + 1) - at(row_offsets_, k)};
   }
   /// Columns of component k, increasing.
   IndexSpan cols(int k) const {
-    return {cols_.data() + col_offsets_[k], col_offsets_[k + 1] - col_offsets_[k]};
+    return {cols_.data() + at(col_offsets_, k), at(col_offsets_, k + 1) - at(col_offsets_, k)};
   }
   /// Component of a row, or -1 when the row has no allowed pair.
-  int component_of_row(int row) const { return component_[row]; }
-  /// Position of a row within its component's rows().
-  int local_row(int row) const { return local_[row]; }
-  /// Position of a column within its component's cols().
-  int local_col(int col) const { return local_[nr_ + col]; }
+  int component_of_row(int row) const { return at(component_, row); }
+  /// Position of a row of a component within its component's rows().
+  int local_row(int row) const { return at(local_, row); }
+  /// Position of a column of a component within its component's cols().
+  int local_col(int col) const { return at(local_, rows_count_ + col); }
 
  private:
+  /// Numbers the components in the order of their first node; each node's component is that of
+  /// its root.
+  void label_by_union_find() {
+    for (int x = 0; x < nodes_; ++x) {
+      const int r = find(x);
+      if (at(size_, r) == 1) continue;
+      if (at(component_, r) < 0) at(component_, r) = count_++;
+      at(component_, x) = at(component_, r);
+    }
+  }
+
+  /// With at most 64 rows, each column's rows are a bit mask (col_rows_), and the components'
+  /// row sets are the masks merged wherever they meet: merging a column's rows with every set
+  /// they meet keeps the sets disjoint, so a set that missed the column's rows misses the merged
+  /// set too, and one pass over the sets per column suffices. A column belongs to the set of any
+  /// of its rows. These few word operations replace the union-find's chains of parent links:
+  /// under the paper's model (BM_StepPlant, preset paper: 29 rows, 15 columns, one component of
+  /// about 100 pairs per frame) the step took 9 % longer with the union-find.
+  void label_by_masks() {
+    row_sets_.clear();
+    for (const std::uint64_t rows : col_rows_) {
+      std::uint64_t merged = rows;
+      if (merged == 0) continue;
+      for (std::size_t k = 0; k < row_sets_.size();) {
+        if ((row_sets_[k] & merged) != 0) {
+          merged |= row_sets_[k];
+          row_sets_[k] = row_sets_.back();
+          row_sets_.pop_back();
+        } else {
+          ++k;
+        }
+      }
+      row_sets_.push_back(merged);
+    }
+    for (const std::uint64_t set : row_sets_) {
+      for (std::uint64_t rest = set; rest != 0; rest &= rest - 1) {
+        at(component_, lowest_bit(rest)) = count_;
+      }
+      ++count_;
+    }
+    for (int c = 0; c < nodes_ - rows_count_; ++c) {
+      const std::uint64_t rows = at(col_rows_, c);
+      if (rows != 0) at(component_, rows_count_ + c) = at(component_, lowest_bit(rows));
+    }
+  }
+
   int find(int x) {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
+    while (at(parent_, x) != x) {
+      at(parent_, x) = at(parent_, at(parent_, x));
+      x = at(parent_, x);
     }
     return x;
   }
 
-  int nr_ = 0;
+  int rows_count_ = 0;
+  int nodes_ = 0;  ///< rows and columns
   int count_ = 0;
+  bool by_masks_ = false;
+  std::vector<std::uint64_t> col_rows_, row_sets_;  ///< with at most 64 rows
   std::vector<int> parent_, size_, component_, local_;
-  std::vector<int> row_offsets_, col_offsets_, rows_, cols_;
+  std::vector<int> row_offsets_, col_offsets_, rows_, cols_, row_fill_, col_fill_;
 };
 
 }  // namespace detail

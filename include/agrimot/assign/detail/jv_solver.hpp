@@ -30,16 +30,17 @@ namespace detail {
 class JvSolver {
  public:
   /// Solves the rows x cols row-major matrix at `cost` (rows <= cols; entries finite or +inf, of
-  /// magnitude far below overflow) and writes each row's column, or -1, to `col_of_row`. Returns
+  /// magnitude far below overflow) and writes each row's column, or -1, to `row_to_col`. Returns
   /// whether every row was assigned, i.e. whether the answer is the minimum-cost one. `gated`
   /// tells that many entries are +inf, a matter of speed only: the answer is the same.
-  bool solve(const double* cost, int rows, int cols, int* col_of_row, bool gated = false) {
+  bool solve(const double* cost, int rows, int cols, int* row_to_col, bool gated = false) {
+    if (rows == 1) return solve_one_row(cost, cols, row_to_col);
     c_ = cost;
     nr_ = rows;
     nc_ = cols;
     reserve();
-    std::fill(col4row_, col4row_ + nr_, -1);
-    std::fill(row4col_, row4col_ + nc_, -1);
+    std::fill(row_to_col_, row_to_col_ + nr_, -1);
+    std::fill(col_to_row_, col_to_row_ + nc_, -1);
     nfree_ = 0;
     if (nr_ != nc_ || !reduce_columns()) {
       // Free columns must share the largest v: start all at 0 and only ever lower v.
@@ -56,11 +57,11 @@ class JvSolver {
       }
     }
     for (int i = 0; i < nr_; ++i) {
-      if (col4row_[i] >= 0) u_[i] = row_ptr(i)[col4row_[i]] - v_[col4row_[i]];
+      if (row_to_col_[i] >= 0) u_[i] = row_ptr(i)[row_to_col_[i]] - v_[row_to_col_[i]];
     }
     bool complete = true;
     for (int k = 0; k < nfree_; ++k) complete = augment_from(free_rows_[k]) && complete;
-    std::copy(col4row_, col4row_ + nr_, col_of_row);
+    std::copy(row_to_col_, row_to_col_ + nr_, row_to_col);
     return complete;
   }
 
@@ -72,6 +73,24 @@ class JvSolver {
     double dist;
     int col;
   };
+
+  /// solve() for one row: its first cheapest allowed column. That is what the general path gives:
+  /// with v = 0 the row reduction takes the first column of least reduced cost, which is the
+  /// cost itself, and nothing evicts it (a 1 x 1 matrix, reduced by columns, ends the same). Here
+  /// without the setup of the duals, which would cost more than the scan; components of one
+  /// track, the common case of a gated frame, pose such problems.
+  static bool solve_one_row(const double* cost, int cols, int* row_to_col) {
+    double least = inf;
+    int best = -1;
+    for (int j = 0; j < cols; ++j) {
+      if (cost[j] < least) {
+        least = cost[j];
+        best = j;
+      }
+    }
+    row_to_col[0] = best;
+    return best >= 0;
+  }
 
   const double* row_ptr(int i) const {
     return c_ + static_cast<std::size_t>(i) * static_cast<std::size_t>(nc_);
@@ -88,11 +107,11 @@ class JvSolver {
     d_ = v_ + c;
     scanned_d_ = d_ + c;
     scanned_v_ = scanned_d_ + c;
-    col4row_ = ints_.data();
-    free_rows_ = col4row_ + r;
+    row_to_col_ = ints_.data();
+    free_rows_ = row_to_col_ + r;
     matches_ = free_rows_ + r;
-    row4col_ = matches_ + r;
-    pred_ = row4col_ + c;
+    col_to_row_ = matches_ + r;
+    pred_ = col_to_row_ + c;
     scanned_ = pred_ + c;
   }
 
@@ -117,8 +136,8 @@ class JvSolver {
       v_[j] = colmin[j];
       const int i = argmin[j];
       if (matches_[i]++ == 0) {
-        col4row_[i] = j;
-        row4col_[j] = i;
+        row_to_col_[i] = j;
+        col_to_row_[j] = i;
       }
     }
     return true;
@@ -131,7 +150,7 @@ class JvSolver {
       if (matches_[i] == 0) {
         free_rows_[nfree_++] = i;
       } else if (matches_[i] == 1) {
-        const int j1 = col4row_[i];
+        const int j1 = row_to_col_[i];
         const double* row = row_ptr(i);
         double second = inf;
         for (int j = 0; j < j1; ++j) second = std::min(second, row[j] - v_[j]);
@@ -188,7 +207,7 @@ class JvSolver {
         free_rows_[nfree_++] = i;
         continue;
       }
-      int i0 = row4col_[j1];
+      int i0 = col_to_row_[j1];
       bool again_now = false;
       if (u1 < u2) {
         if (u2 < inf) {
@@ -197,18 +216,18 @@ class JvSolver {
         }
       } else if (i0 >= 0) {
         j1 = j2;
-        i0 = row4col_[j2];
+        i0 = col_to_row_[j2];
       }
       if (i0 >= 0) {
-        col4row_[i0] = -1;
+        row_to_col_[i0] = -1;
         if (again_now) {
           free_rows_[--k] = i0;
         } else {
           free_rows_[nfree_++] = i0;
         }
       }
-      col4row_[i] = j1;
-      row4col_[j1] = i;
+      row_to_col_[i] = j1;
+      col_to_row_[j1] = i;
     }
     while (k < listed) free_rows_[nfree_++] = free_rows_[k++];
   }
@@ -239,7 +258,7 @@ class JvSolver {
         d_[j] = r;
         pred_[j] = i;
       }
-      if (d_[j] < best.dist || (d_[j] == best.dist && row4col_[j] < 0)) {
+      if (d_[j] < best.dist || (d_[j] == best.dist && col_to_row_[j] < 0)) {
         best.dist = d_[j];
         best.col = j;
       }
@@ -258,7 +277,7 @@ class JvSolver {
       scanned_v_[slot] = v_[j];
       v_[j] = -inf;
       d_[j] = inf;
-      const int i = row4col_[j];
+      const int i = col_to_row_[j];
       if (i < 0) {
         min_val_ = nearest.dist;
         return j;
@@ -275,7 +294,7 @@ class JvSolver {
       const int j = scanned_[k];
       const double delta = min_val_ - scanned_d_[k];
       v_[j] = scanned_v_[k] - delta;
-      if (row4col_[j] >= 0) u_[row4col_[j]] += delta;
+      if (col_to_row_[j] >= 0) u_[col_to_row_[j]] += delta;
     }
   }
 
@@ -283,9 +302,9 @@ class JvSolver {
   void augment(int sink) {
     for (int j = sink;;) {
       const int i = pred_[j];
-      row4col_[j] = i;
-      const int previous = col4row_[i];
-      col4row_[i] = j;
+      col_to_row_[j] = i;
+      const int previous = row_to_col_[i];
+      row_to_col_[i] = j;
       if (previous < 0) return;
       j = previous;
     }
@@ -304,11 +323,11 @@ class JvSolver {
   double* d_ = nullptr;          ///< tentative distances (+inf once scanned)
   double* scanned_d_ = nullptr;  ///< final distance of each scanned column, in scan order
   double* scanned_v_ = nullptr;  ///< v of each scanned column before the search
-  int* col4row_ = nullptr;
+  int* row_to_col_ = nullptr;    ///< column of each row, -1 = free
   int* free_rows_ = nullptr;
-  int* matches_ = nullptr;  ///< per row, how many columns it is the minimum of
-  int* row4col_ = nullptr;
-  int* pred_ = nullptr;  ///< row that last lowered each column's distance
+  int* matches_ = nullptr;     ///< per row, how many columns it is the minimum of
+  int* col_to_row_ = nullptr;  ///< row of each column, -1 = free
+  int* pred_ = nullptr;        ///< row that last lowered each column's distance
   int* scanned_ = nullptr;
 };
 

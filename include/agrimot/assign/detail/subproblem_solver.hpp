@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -11,6 +12,8 @@
 #include "agrimot/assign/detail/components.hpp"
 #include "agrimot/assign/detail/jv_solver.hpp"
 #include "agrimot/assign/detail/matching_parts.hpp"
+#include "agrimot/core/detail/int_index.hpp"
+#include "agrimot/core/detail/vector_headroom.hpp"
 
 namespace agrimot {
 namespace detail {
@@ -30,8 +33,6 @@ class SubMatrix {
     const auto ub = static_cast<std::size_t>(b);
     return transposed_ ? data_[ub * rows_ + ua] : data_[ua * cols_ + ub];
   }
-  /// Sets every entry to x.
-  void fill(double x) const { std::fill(data_, data_ + rows_ * cols_, x); }
 
  private:
   double* data_;
@@ -42,49 +43,67 @@ class SubMatrix {
 /// Runs JvSolver on the dense matrix of each sub-problem (a component, or the whole problem) and
 /// writes its pairs into one rows x cols Assignment; shared by the dense and sparse entry points.
 /// A sub-problem that cannot be assigned completely is split along the maximum matching JvSolver
-/// found into parts that can (split_by_maximum_matching), and each part is solved exactly.
+/// found into parts that can (MatchingSplit), and each part is solved exactly. Storage persists,
+/// so a reused solver allocates only when a problem outgrows earlier ones.
 class SubproblemSolver {
  public:
-  SubproblemSolver(int rows, int cols) : cost_of_row_(static_cast<std::size_t>(rows), 0.0) {
-    out_.row_to_col.assign(static_cast<std::size_t>(rows), -1);
-    out_.col_to_row.assign(static_cast<std::size_t>(cols), -1);
+  /// Starts a rows x cols problem with nothing assigned.
+  void reset(int rows, int cols) {
+    assign_with_headroom(out_.row_to_col, static_cast<std::size_t>(rows), -1);
+    assign_with_headroom(out_.col_to_row, static_cast<std::size_t>(cols), -1);
+    out_.total_cost = 0.0;
+    assign_with_headroom(cost_of_row_, static_cast<std::size_t>(rows), 0.0);
   }
 
-  /// Solves the sub-problem on `rows` x `cols`; fill(sub) must set sub(a, b) to
-  /// cost(rows[a], cols[b]), +inf for forbidden pairs.
+  /// Solves the sub-problem on `rows` x `cols`, whose matrix starts all +inf (forbidden);
+  /// fill(sub) must set sub(a, b) to cost(rows[a], cols[b]) for the allowed pairs. With
+  /// `own_columns`, the sub-problem has one more column per row after `cols`, row a's at
+  /// b = cols.size() + a, allowed for that row only and at cost 0 (set here): a row matched to
+  /// its own column stays unassigned.
   template <class Fill>
-  void solve(IndexSpan rows, IndexSpan cols, Fill&& fill) {
-    const std::size_t n =
-        static_cast<std::size_t>(rows.size()) * static_cast<std::size_t>(cols.size());
-    if (sub_.size() < n) sub_.resize(n);
-    const bool transposed = rows.size() > cols.size();
-    fill(SubMatrix(sub_.data(), rows.size(), cols.size(), transposed));
-    solve_oriented(sub_.data(), rows, cols, transposed, true);
+  void solve(IndexSpan rows, IndexSpan cols, bool own_columns, Fill&& fill) {
+    const int nc = cols.size() + (own_columns ? rows.size() : 0);
+    const std::size_t n = static_cast<std::size_t>(rows.size()) * static_cast<std::size_t>(nc);
+    if (sub_.size() < n) resize_with_headroom(sub_, n);
+    std::fill(sub_.begin(), sub_.begin() + static_cast<std::ptrdiff_t>(n), inf);
+    const bool transposed = rows.size() > nc;
+    const SubMatrix sub(sub_.data(), rows.size(), nc, transposed);
+    fill(sub);
+    if (own_columns) {
+      for (int a = 0; a < rows.size(); ++a) sub(a, cols.size() + a) = 0.0;
+    }
+    solve_oriented(sub_.data(), rows, cols, transposed, true, own_columns);
   }
 
   /// Solves a sub-problem whose matrix `m` is already laid out as solve() lays it out: row-major
-  /// rows x cols, or cols x rows when `transposed`. `gated`: many entries are +inf (as in the
-  /// components solve() is given), a hint to JvSolver.
-  void solve_oriented(const double* m, IndexSpan rows, IndexSpan cols, bool transposed,
-                      bool gated) {
+  /// rows x cols (with `own_columns`, rows x (cols + rows)), or cols x rows when `transposed`.
+  /// `gated`: many entries are +inf (as in the components solve() is given), a hint to JvSolver.
+  void solve_oriented(const double* m, IndexSpan rows, IndexSpan cols, bool transposed, bool gated,
+                      bool own_columns = false) {
     const int nr = transposed ? cols.size() : rows.size();
-    const int nc = transposed ? rows.size() : cols.size();
-    if (match_.size() < static_cast<std::size_t>(nr)) match_.resize(static_cast<std::size_t>(nr));
+    const int nc = transposed ? rows.size() : cols.size() + (own_columns ? rows.size() : 0);
+    if (match_.size() < static_cast<std::size_t>(nr)) {
+      resize_with_headroom(match_, static_cast<std::size_t>(nr));
+    }
     if (!jv_.solve(m, nr, nc, match_.data(), gated)) solve_parts(m, nr, nc);
     for (int p = 0; p < nr; ++p) {
-      const int q = match_[p];
-      if (q < 0) continue;
+      const int q = at(match_, p);
+      if (q < 0 || (!transposed && q >= cols.size())) continue;  // unassigned, or its own column
       const int row = transposed ? rows[q] : rows[p];
       const int col = transposed ? cols[p] : cols[q];
-      out_.row_to_col[row] = col;
-      out_.col_to_row[col] = row;
-      cost_of_row_[row] = m[static_cast<std::size_t>(p) * static_cast<std::size_t>(nc) +
-                            static_cast<std::size_t>(q)];
+      at(out_.row_to_col, row) = col;
+      at(out_.col_to_row, col) = row;
+      at(cost_of_row_, row) = m[static_cast<std::size_t>(p) * static_cast<std::size_t>(nc) +
+                                static_cast<std::size_t>(q)];
     }
   }
 
+  /// The pairs gathered so far (total_cost is set by finish()).
+  const Assignment& assignment() const { return out_; }
+
   /// The gathered answer, swapped to the caller's frame when the sub-problems were posed on the
-  /// transposed matrix; total_cost is summed in the caller's row order either way.
+  /// transposed matrix; total_cost is summed in the caller's row order either way. Leaves the
+  /// solver to be reset.
   Assignment finish(bool transposed) {
     if (transposed) std::swap(out_.row_to_col, out_.col_to_row);
     double total = 0.0;
@@ -97,56 +116,56 @@ class SubproblemSolver {
   }
 
  private:
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
   /// Replaces the maximum matching in match_ by a minimum-cost one: each part of the nr x nc
   /// matrix m is assigned completely, and exactly, on its own.
   void solve_parts(const double* m, int nr, int nc) {
-    row_part_.resize(static_cast<std::size_t>(nr));
-    col_part_.resize(static_cast<std::size_t>(nc));
-    split_by_maximum_matching(m, nr, nc, match_.data(), row_part_.data(), col_part_.data());
+    split_.split(m, nr, nc, match_.data());
     std::fill(match_.begin(), match_.begin() + nr, -1);
     for (const MatchingPart part : {surplus_rows, surplus_cols, perfect}) {
       part_rows_.clear();
       part_cols_.clear();
       for (int p = 0; p < nr; ++p) {
-        if (row_part_[p] == part) part_rows_.push_back(p);
+        if (split_.row_part(p) == part) part_rows_.push_back(p);
       }
       for (int q = 0; q < nc; ++q) {
-        if (col_part_[q] == part) part_cols_.push_back(q);
+        if (split_.col_part(q) == part) part_cols_.push_back(q);
       }
       if (part_rows_.empty() || part_cols_.empty()) continue;
       const int a_count = static_cast<int>(part_rows_.size());
       const int b_count = static_cast<int>(part_cols_.size());
       const bool transposed = a_count > b_count;
       const std::size_t n = part_rows_.size() * part_cols_.size();
-      if (part_.size() < n) part_.resize(n);
+      if (part_.size() < n) resize_with_headroom(part_, n);
       const SubMatrix sub(part_.data(), a_count, b_count, transposed);
       for (int a = 0; a < a_count; ++a) {
         const double* row =
-            m + static_cast<std::size_t>(part_rows_[a]) * static_cast<std::size_t>(nc);
-        for (int b = 0; b < b_count; ++b) sub(a, b) = row[part_cols_[b]];
+            m + static_cast<std::size_t>(at(part_rows_, a)) * static_cast<std::size_t>(nc);
+        for (int b = 0; b < b_count; ++b) sub(a, b) = row[at(part_cols_, b)];
       }
       const int pr = std::min(a_count, b_count);
       const int pc = std::max(a_count, b_count);
       if (part_match_.size() < static_cast<std::size_t>(pr)) {
-        part_match_.resize(static_cast<std::size_t>(pr));
+        resize_with_headroom(part_match_, static_cast<std::size_t>(pr));
       }
       jv_.solve(part_.data(), pr, pc, part_match_.data(), true);  // complete by construction
       for (int x = 0; x < pr; ++x) {
-        const int y = part_match_[x];
+        const int y = at(part_match_, x);
         if (y < 0) continue;
-        const int p = transposed ? part_rows_[y] : part_rows_[x];
-        const int q = transposed ? part_cols_[x] : part_cols_[y];
-        match_[p] = q;
+        const int p = transposed ? at(part_rows_, y) : at(part_rows_, x);
+        const int q = transposed ? at(part_cols_, x) : at(part_cols_, y);
+        at(match_, p) = q;
       }
     }
   }
 
   JvSolver jv_;
+  MatchingSplit split_;
   Assignment out_;
   std::vector<double> cost_of_row_;
   std::vector<double> sub_, part_;
   std::vector<int> match_, part_match_, part_rows_, part_cols_;
-  std::vector<MatchingPart> row_part_, col_part_;
 };
 
 }  // namespace detail

@@ -14,7 +14,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "agrimot/track/detail/room.hpp"
+#include "agrimot/core/detail/vector_headroom.hpp"
 
 namespace agrimot {
 namespace detail {
@@ -28,11 +28,11 @@ class ProbeColumns {
 
   /// Holds n probes, whose values are unspecified until set().
   void resize(std::size_t n) {
-    resize_with_room(x_, n);
-    resize_with_room(y_, n);
-    resize_with_room(z_, n);
-    resize_with_room(reach_, n);
-    resize_with_room(label_, n);
+    resize_with_headroom(x_, n);
+    resize_with_headroom(y_, n);
+    resize_with_headroom(z_, n);
+    resize_with_headroom(reach_, n);
+    resize_with_headroom(label_, n);
   }
 
   void set(std::size_t k, const Vector3& mean, Scalar reach, int label) noexcept {
@@ -83,7 +83,10 @@ class ProbeColumns {
     const Scalar dx = x_[k] - m.x();
     const Scalar dy = y_[k] - m.y();
     const Scalar dz = z_[k] - m.z();
-    return (label_[k] == label) & (dx * dx + dy * dy + dz * dz <= reach + reach_[k]);
+    // Both tests evaluated and combined by `&`, not `&&`: no branch on the data.
+    const bool same_label = label_[k] == label;
+    const bool near = dx * dx + dy * dy + dz * dz <= reach + reach_[k];
+    return same_label & near;
   }
 
   std::vector<Scalar> x_, y_, z_, reach_;

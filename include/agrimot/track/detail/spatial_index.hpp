@@ -13,12 +13,12 @@
 
 #include <Eigen/Core>
 
+#include "agrimot/core/detail/lowest_bit.hpp"
+#include "agrimot/core/detail/vector_headroom.hpp"
 #include "agrimot/core/gaussian.hpp"
-#include "agrimot/track/detail/bits.hpp"
-#include "agrimot/track/detail/cell_table.hpp"
-#include "agrimot/track/detail/frame_queue.hpp"
+#include "agrimot/track/detail/cell_head_map.hpp"
+#include "agrimot/track/detail/indexed_min_heap.hpp"
 #include "agrimot/track/detail/probe_columns.hpp"
-#include "agrimot/track/detail/room.hpp"
 #include "agrimot/track/detection.hpp"
 
 namespace agrimot {
@@ -42,8 +42,8 @@ struct IndexRecord {
   Scalar spread = 0;
   std::int64_t frame = 0;  ///< the frame `mean` and `spread` belong to: the track's last update
   int label = 0;
-  std::uint32_t next = CellTable::none;  ///< neighbours in the list of the track's cell
-  std::uint32_t prev = CellTable::none;
+  std::uint32_t next = CellHeadMap::none;  ///< neighbours in the list of the track's cell
+  std::uint32_t prev = CellHeadMap::none;
   std::uint8_t level = free;
 };
 
@@ -58,7 +58,7 @@ struct IndexRecord {
 ///
 /// Level l holds the tracks whose bound is at most B_l = (h_l / 2)² / g, in cells of edge
 /// h_l = h_0 · 2^l; beyond the last level a track is "wide" and checked against every detection.
-/// Level changes are scheduled in a FrameQueue by the frame at which the bound will exceed B_l,
+/// Level changes are scheduled in a IndexedMinHeap by the frame at which the bound will exceed B_l,
 /// so a track that grows while nobody looks at it still moves up in time. A detection looks into
 /// each level's cells within sqrt(g (B_l + λmax(R))) of it; detections that share a cell of the
 /// level are looked up together. Every bound has a relative margin of 1024 ε on top, far above
@@ -158,7 +158,7 @@ class SpatialIndex {
       }
     }
     const Group all = group_of(0, probes_.size());
-    for (std::uint32_t slot = wide_head_; slot != CellTable::none; slot = records_[slot].next) {
+    for (std::uint32_t slot = wide_head_; slot != CellHeadMap::none; slot = records_[slot].next) {
       visit_track(slot, all, now, visit);
     }
   }
@@ -167,7 +167,7 @@ class SpatialIndex {
   /// (their spare room is part of the design); per-frame scratch excluded.
   std::size_t bytes() const noexcept {
     std::size_t n = records_.size() * sizeof(Record) + queue_.bytes();
-    for (const CellTable& t : tables_) n += t.bytes();
+    for (const CellHeadMap& t : tables_) n += t.bytes();
     return n;
   }
 
@@ -261,22 +261,22 @@ class SpatialIndex {
   void place(std::uint32_t slot, std::int64_t from) {
     Record& r = records_[slot];
     r.level = level_for(bound_at(r, from));
-    r.prev = CellTable::none;
+    r.prev = CellHeadMap::none;
     if (r.level == Record::wide) {
       r.next = wide_head_;
-      if (wide_head_ != CellTable::none) records_[wide_head_].prev = slot;
+      if (wide_head_ != CellHeadMap::none) records_[wide_head_].prev = slot;
       wide_head_ = slot;
       queue_.erase(slot);
       return;
     }
     const int l = r.level;
     ++level_tracks_[r.level];
-    CellTable& table = tables_[r.level];
+    CellHeadMap& table = tables_[r.level];
     const std::uint64_t key = key_at(r.mean, l);
     const std::uint32_t hash = cell_hash(key);
     const std::size_t at = table.find(key, hash, key_of(l));
-    if (at == CellTable::npos) {
-      r.next = CellTable::none;
+    if (at == CellHeadMap::npos) {
+      r.next = CellHeadMap::none;
       table.insert(hash, slot);
     } else {
       r.next = table.head(at);
@@ -296,16 +296,16 @@ class SpatialIndex {
   void unlink(std::uint32_t slot) noexcept {
     Record& r = records_[slot];
     if (r.level > Record::wide) return;
-    if (r.next != CellTable::none) records_[r.next].prev = r.prev;
-    if (r.prev != CellTable::none) {
+    if (r.next != CellHeadMap::none) records_[r.next].prev = r.prev;
+    if (r.prev != CellHeadMap::none) {
       records_[r.prev].next = r.next;
     } else if (r.level == Record::wide) {
       wide_head_ = r.next;
     } else {
-      CellTable& table = tables_[r.level];
+      CellHeadMap& table = tables_[r.level];
       const std::uint64_t key = key_at(r.mean, r.level);
       const std::size_t at = table.find(key, cell_hash(key), key_of(r.level));
-      if (r.next == CellTable::none) {
+      if (r.next == CellHeadMap::none) {
         table.erase(at);
       } else {
         table.set_head(at, r.next);
@@ -322,7 +322,7 @@ class SpatialIndex {
   /// Loads the frame's detections as probes; with the grid, in Morton order of their finest
   /// cells, so that the detections sharing a cell of any level are consecutive.
   void load(const std::vector<Detection<Scalar>>& detections) {
-    resize_with_room(probes_, detections.size());
+    resize_with_headroom(probes_, detections.size());
     for (std::size_t j = 0; j < detections.size(); ++j) {
       const Detection<Scalar>& d = detections[j];
       Probe& p = probes_[j];
@@ -370,9 +370,9 @@ class SpatialIndex {
       hi[a] = base_cell(x1 + w + 8 * eps * std::abs(x1)) >> l;
       cells *= hi[a] - lo[a] + 1;
     }
-    const CellTable& table = tables_[li];
+    const CellHeadMap& table = tables_[li];
     const auto visit_cell = [&](std::uint32_t head) {
-      for (std::uint32_t slot = head; slot != CellTable::none; slot = records_[slot].next) {
+      for (std::uint32_t slot = head; slot != CellHeadMap::none; slot = records_[slot].next) {
         visit_track(slot, group, now, visit);
       }
     };
@@ -395,7 +395,7 @@ class SpatialIndex {
         for (std::uint32_t z = lo[2]; z <= hi[2]; ++z) {
           const std::uint64_t key = pack(x, y, z);
           const std::size_t at = table.find(key, cell_hash(key), key_fn);
-          if (at != CellTable::npos) visit_cell(table.head(at));
+          if (at != CellHeadMap::npos) visit_cell(table.head(at));
         }
       }
     }
@@ -445,10 +445,10 @@ class SpatialIndex {
   std::size_t live_ = 0;
 
   std::vector<Record> records_;
-  std::array<CellTable, levels> tables_;
+  std::array<CellHeadMap, levels> tables_;
   std::array<std::size_t, levels> level_tracks_{};
-  std::uint32_t wide_head_ = CellTable::none;
-  FrameQueue queue_;
+  std::uint32_t wide_head_ = CellHeadMap::none;
+  IndexedMinHeap queue_;
 
   std::vector<Probe> probes_;     ///< per-frame scratch
   ProbeColumns<Scalar> columns_;  ///< probes_ in columns, for visit_probes

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Bit tricks on 64-bit masks, shared by the spatial index and the assignment's grouping.
+/// The index of the lowest set bit of a 64-bit mask.
 
 #include <cstdint>
 

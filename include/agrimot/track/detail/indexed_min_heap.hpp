@@ -14,7 +14,7 @@ namespace detail {
 /// Binary min-heap of handles 0, 1, 2, ... by an int64 key, with each handle's place in the heap
 /// kept so that a handle is listed at most once and its key can change in O(log n). Storage only
 /// grows, so a queue in steady use does not allocate.
-class FrameQueue {
+class IndexedMinHeap {
  public:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 

@@ -25,7 +25,7 @@ inline std::uint32_t cell_hash(std::uint64_t key) noexcept {
 
 /// Linear probing with backward-shift deletion (no tombstones), at most 70 % full; capacity only
 /// grows, so a table in steady use does not allocate.
-class CellTable {
+class CellHeadMap {
  public:
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
