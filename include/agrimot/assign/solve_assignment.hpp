@@ -127,7 +127,7 @@ inline Assignment solve_assignment(const SparseCost& cost) {
     throw InvalidArgument("solve_assignment: SparseCost has a negative size");
   }
   detail::SparseSolver solver;
-  solver.reset(cost.rows, cost.cols, false);
+  solver.reset(cost.rows, cost.cols, false, cost.entries.size());
   for (const SparseCost::Entry& e : cost.entries) {
     if (e.row < 0 || e.row >= cost.rows || e.col < 0 || e.col >= cost.cols) {
       throw InvalidArgument("solve_assignment: SparseCost entry (" + std::to_string(e.row) + ", " +

@@ -17,14 +17,50 @@ namespace detail {
 
 /// A run of `count` indices; with no data, the identity 0, 1, ..., count - 1.
 struct IndexSpan {
-  const int* first;
-  int count;
+  const int* first;  ///< the indices, or nullptr for the identity
+  int count;         ///< number of indices
 
   /// Number of indices.
   int size() const { return count; }
   /// The k-th index.
   int operator[](int k) const { return first != nullptr ? first[k] : k; }
 };
+
+/// Stable counting sort of the items item_of(0 .. n-1) by their labels label_of(i) in
+/// [0, count), items labelled -1 left out: `out` holds the items of label k, in their order, at
+/// [offsets[k], offsets[k + 1]). `next` is scratch.
+template <class Item, class ItemOf, class LabelOf>
+void sort_by_label(int n, int count, ItemOf item_of, LabelOf label_of, std::vector<int>& offsets,
+                   std::vector<int>& next, std::vector<Item>& out) {
+  if (count == 1) {
+    // One label, the common case of a gated frame: the items that hold it, in one pass. Each
+    // item is written and kept or not by the advance, without a branch on its label.
+    resize_with_headroom(out, static_cast<std::size_t>(n));
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+      at(out, kept) = item_of(i);
+      kept += label_of(i) >= 0 ? 1 : 0;
+    }
+    out.resize(static_cast<std::size_t>(kept));
+    resize_with_headroom(offsets, 2);
+    offsets[0] = 0;
+    offsets[1] = kept;
+    return;
+  }
+  assign_with_headroom(offsets, static_cast<std::size_t>(count) + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const int k = label_of(i);
+    if (k >= 0) ++at(offsets, k + 1);
+  }
+  for (int k = 0; k < count; ++k) at(offsets, k + 1) += at(offsets, k);
+  resize_with_headroom(next, static_cast<std::size_t>(count));
+  std::copy(offsets.begin(), offsets.end() - 1, next.begin());
+  resize_with_headroom(out, static_cast<std::size_t>(offsets.back()));
+  for (int i = 0; i < n; ++i) {
+    const int k = label_of(i);
+    if (k >= 0) at(out, at(next, k)++) = item_of(i);
+  }
+}
 
 /// The components of rows and columns joined by allowed pairs (by union–find, or by bit masks
 /// with at most 64 rows); then each component's rows and columns in increasing order. Rows and
@@ -71,35 +107,22 @@ class BipartiteComponents {
     } else {
       label_by_union_find();
     }
-    const auto offsets = static_cast<std::size_t>(count_) + 1;
-    assign_with_headroom(row_offsets_, offsets, 0);
-    assign_with_headroom(col_offsets_, offsets, 0);
-    for (int x = 0; x < n; ++x) {
-      const int k = at(component_, x);
-      if (k >= 0) ++at(x < rows_count_ ? row_offsets_ : col_offsets_, k + 1);
-    }
-    for (int k = 0; k < count_; ++k) {
-      at(row_offsets_, k + 1) += at(row_offsets_, k);
-      at(col_offsets_, k + 1) += at(col_offsets_, k);
-    }
-    resize_with_headroom(rows_, static_cast<std::size_t>(row_offsets_.back()));
-    resize_with_headroom(cols_, static_cast<std::size_t>(col_offsets_.back()));
+    const auto component_of = [&](int x) { return at(component_, x); };
+    sort_by_label(
+        rows_count_, count_, [](int x) { return x; }, component_of, row_offsets_, fill_, rows_);
+    sort_by_label(
+        n - rows_count_, count_, [](int c) { return c; },
+        [&](int c) { return component_of(rows_count_ + c); }, col_offsets_, fill_, cols_);
+    // A node's place within its component: its place in rows_ or cols_ less its component's
+    // offset there.
     resize_with_headroom(local_, static_cast<std::size_t>(n));
-    // The nodes in increasing order, each appended to its component's rows or columns.
-    resize_with_headroom(row_fill_, static_cast<std::size_t>(count_));
-    resize_with_headroom(col_fill_, static_cast<std::size_t>(count_));
-    std::copy(row_offsets_.begin(), row_offsets_.end() - 1, row_fill_.begin());
-    std::copy(col_offsets_.begin(), col_offsets_.end() - 1, col_fill_.begin());
-    for (int x = 0; x < n; ++x) {
-      const int k = at(component_, x);
-      if (k < 0) continue;
-      if (x < rows_count_) {
-        at(local_, x) = at(row_fill_, k) - at(row_offsets_, k);
-        at(rows_, at(row_fill_, k)++) = x;
-      } else {
-        at(local_, x) = at(col_fill_, k) - at(col_offsets_, k);
-        at(cols_, at(col_fill_, k)++) = x - rows_count_;
-      }
+    for (int p = 0; p < row_offsets_.back(); ++p) {
+      const int x = at(rows_, p);
+      at(local_, x) = p - at(row_offsets_, component_of(x));
+    }
+    for (int p = 0; p < col_offsets_.back(); ++p) {
+      const int x = rows_count_ + at(cols_, p);
+      at(local_, x) = p - at(col_offsets_, component_of(x));
     }
   }
 
@@ -181,7 +204,7 @@ class BipartiteComponents {
   bool by_masks_ = false;
   std::vector<std::uint64_t> col_rows_, row_sets_;  ///< with at most 64 rows
   std::vector<int> parent_, size_, component_, local_;
-  std::vector<int> row_offsets_, col_offsets_, rows_, cols_, row_fill_, col_fill_;
+  std::vector<int> row_offsets_, col_offsets_, rows_, cols_, fill_;
 };
 
 }  // namespace detail

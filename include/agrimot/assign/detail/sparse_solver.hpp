@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agrimot/assign/assignment.hpp"
@@ -30,39 +31,40 @@ namespace detail {
 /// it as for any row matched to its own column.
 class SparseSolver {
  public:
-  /// Starts a problem of `rows` x `cols` with no pairs.
-  void reset(int rows, int cols, bool own_columns) {
+  /// Starts a problem of `rows` x `cols` with no pairs, and room for `max_pairs` of them.
+  void reset(int rows, int cols, bool own_columns, std::size_t max_pairs) {
     own_columns_ = own_columns;
-    entries_.clear();
+    if (entries_.size() < max_pairs) resize_with_headroom(entries_, max_pairs);
+    pairs_ = 0;
     components_.reset(rows, cols);
     solver_.reset(rows, cols);
   }
 
-  /// Lists the allowed pair (row, col), in range, at a finite cost.
+  /// Lists the allowed pair (row, col), in range, at a finite cost; at most max_pairs of them.
   void add(int row, int col, double cost) {
-    entries_.emplace_back(row, col, cost);
+    Entry& e = entries_[pairs_++];
+    e.row = row;
+    e.col = col;
+    e.cost = cost;
     components_.join(row, col);
   }
 
   /// Solves the problem listed since reset(). Throws InvalidArgument for a pair listed twice.
   void solve() {
-    if (entries_.empty()) return;
+    if (pairs_ == 0) return;
     components_.group();
     const int count = components_.count();
     // Component k owns the entries [first_[k], first_[k + 1]) of `owned`: with one component,
     // all of them as listed; else sorted by component (counting sort).
     const Entry* owned = entries_.data();
-    assign_with_headroom(first_, static_cast<std::size_t>(count) + 1, 0);
     if (count == 1) {
-      first_[1] = static_cast<int>(entries_.size());
+      assign_with_headroom(first_, 2, 0);
+      first_[1] = static_cast<int>(pairs_);
     } else {
-      const auto component_of = [&](const Entry& e) { return components_.component_of_row(e.row); };
-      for (const Entry& e : entries_) ++at(first_, component_of(e) + 1);
-      for (int k = 0; k < count; ++k) at(first_, k + 1) += at(first_, k);
-      resize_with_headroom(fill_, static_cast<std::size_t>(count));
-      std::copy(first_.begin(), first_.end() - 1, fill_.begin());
-      resize_with_headroom(by_component_, entries_.size());
-      for (const Entry& e : entries_) at(by_component_, at(fill_, component_of(e))++) = e;
+      sort_by_label(
+          static_cast<int>(pairs_), count, [&](int t) { return at(entries_, t); },
+          [&](int t) { return components_.component_of_row(at(entries_, t).row); }, first_, fill_,
+          by_component_);
       owned = by_component_.data();
     }
     for (int k = 0; k < count; ++k) {
@@ -79,19 +81,17 @@ class SparseSolver {
     }
   }
 
-  /// Column of a row after solve(), -1 = unassigned.
-  int row_to_col(int row) const { return at(solver_.assignment().row_to_col, row); }
-  /// Row of a column after solve(), -1 = unassigned.
-  int col_to_row(int col) const { return at(solver_.assignment().col_to_row, col); }
+  /// Number of pairs assigned by solve().
+  int assigned_count() const { return solver_.assigned_count(); }
+  /// The k-th pair assigned by solve(), (row, col).
+  const std::pair<int, int>& assigned(int k) const { return solver_.assigned(k); }
 
   /// The answer of solve(), with its total cost; the solver is then to be reset.
   Assignment finish() { return solver_.finish(false); }
 
  private:
-  /// An allowed pair, constructed in place.
+  /// An allowed pair.
   struct Entry {
-    Entry() = default;
-    Entry(int r, int c, double x) : row(r), col(c), cost(x) {}
     int row = 0;
     int col = 0;
     double cost = 0.0;
@@ -103,6 +103,7 @@ class SparseSolver {
   }
 
   bool own_columns_ = false;
+  std::size_t pairs_ = 0;  ///< pairs listed, at the front of entries_
   std::vector<Entry> entries_, by_component_;
   std::vector<int> first_, fill_;
   BipartiteComponents components_;

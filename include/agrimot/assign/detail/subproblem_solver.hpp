@@ -22,12 +22,14 @@ namespace detail {
 /// whatever its layout (the solver stores it transposed when it has more rows than columns).
 class SubMatrix {
  public:
+  /// The rows x cols matrix at `data`, stored row-major, or column-major when `transposed`.
   SubMatrix(double* data, int rows, int cols, bool transposed)
       : data_(data),
         rows_(static_cast<std::size_t>(rows)),
         cols_(static_cast<std::size_t>(cols)),
         transposed_(transposed) {}
 
+  /// Entry (a, b).
   double& operator()(int a, int b) const {
     const auto ua = static_cast<std::size_t>(a);
     const auto ub = static_cast<std::size_t>(b);
@@ -52,7 +54,9 @@ class SubproblemSolver {
     assign_with_headroom(out_.row_to_col, static_cast<std::size_t>(rows), -1);
     assign_with_headroom(out_.col_to_row, static_cast<std::size_t>(cols), -1);
     out_.total_cost = 0.0;
-    assign_with_headroom(cost_of_row_, static_cast<std::size_t>(rows), 0.0);
+    resize_with_headroom(cost_of_row_, static_cast<std::size_t>(rows));
+    resize_with_headroom(assigned_, static_cast<std::size_t>(std::min(rows, cols)));
+    assigned_count_ = 0;
   }
 
   /// Solves the sub-problem on `rows` x `cols`, whose matrix starts all +inf (forbidden);
@@ -93,6 +97,9 @@ class SubproblemSolver {
       const int col = transposed ? cols[p] : cols[q];
       at(out_.row_to_col, row) = col;
       at(out_.col_to_row, col) = row;
+      std::pair<int, int>& pair = assigned_[assigned_count_++];
+      pair.first = row;
+      pair.second = col;
       at(cost_of_row_, row) = m[static_cast<std::size_t>(p) * static_cast<std::size_t>(nc) +
                                 static_cast<std::size_t>(q)];
     }
@@ -100,6 +107,10 @@ class SubproblemSolver {
 
   /// The pairs gathered so far (total_cost is set by finish()).
   const Assignment& assignment() const { return out_; }
+  /// Number of pairs gathered so far.
+  int assigned_count() const { return static_cast<int>(assigned_count_); }
+  /// The k-th pair gathered, (row, col), in the order the sub-problems were solved.
+  const std::pair<int, int>& assigned(int k) const { return at(assigned_, k); }
 
   /// The gathered answer, swapped to the caller's frame when the sub-problems were posed on the
   /// transposed matrix; total_cost is summed in the caller's row order either way. Leaves the
@@ -163,7 +174,9 @@ class SubproblemSolver {
   JvSolver jv_;
   MatchingSplit split_;
   Assignment out_;
-  std::vector<double> cost_of_row_;
+  std::vector<double> cost_of_row_;  ///< per assigned row
+  std::vector<std::pair<int, int>> assigned_;
+  std::size_t assigned_count_ = 0;
   std::vector<double> sub_, part_;
   std::vector<int> match_, part_match_, part_rows_, part_cols_;
 };

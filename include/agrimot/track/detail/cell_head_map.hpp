@@ -27,12 +27,15 @@ inline std::uint32_t cell_hash(std::uint64_t key) noexcept {
 /// grows, so a table in steady use does not allocate.
 class CellHeadMap {
  public:
+  /// Marks no track: an empty slot of the table, or the end of a cell's list.
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
   /// Cells listed.
   std::size_t size() const noexcept { return size_; }
+  /// Bytes of the table, spare slots included.
   std::size_t bytes() const noexcept { return entries_.capacity() * sizeof(Entry); }
 
+  /// What find() gives for a cell that is not listed.
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
 
   /// Where cell `key` (hash `hash`) is listed, or npos. `key_of(head)` gives the packed key of a
@@ -47,8 +50,9 @@ class CellHeadMap {
     }
   }
 
-  /// The first track of the cell listed at `at`, and a new one for it.
+  /// The first track of the cell listed at `at`.
   std::uint32_t head(std::size_t at) const noexcept { return entries_[at].head; }
+  /// Makes `head` the first track of the cell listed at `at`.
   void set_head(std::size_t at, std::uint32_t head) noexcept { entries_[at].head = head; }
 
   /// Lists a cell that is not listed yet, with `head` as its first track.

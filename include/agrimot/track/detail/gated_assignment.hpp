@@ -56,17 +56,16 @@ class GatedAssignment {
     if (!ranked_) rank_rows();
     const bool own_columns = policy == GatePolicy::unassigned_cost;
     const Scalar shift = own_columns ? gate : Scalar(0);
-    solver_.reset(rows(), cols_, own_columns);
+    solver_.reset(rows(), cols_, own_columns, pairs_.size());
     for (const Pair& p : pairs_) {
       if (p.cost <= gate && at(row_to_col_, p.row) == -1 && at(col_to_row_, p.col) == -1) {
         solver_.add(at(rank_, p.row), p.col, static_cast<double>(p.cost - shift));
       }
     }
     solver_.solve();
-    for (int k = 0; k < rows(); ++k) {
-      const int col = solver_.row_to_col(k);
-      if (col < 0) continue;
-      const int row = at(by_rank_, k).second;
+    for (int k = 0; k < solver_.assigned_count(); ++k) {
+      const auto [rank, col] = solver_.assigned(k);
+      const int row = at(by_rank_, rank).second;
       at(row_to_col_, row) = col;
       at(col_to_row_, col) = row;
     }

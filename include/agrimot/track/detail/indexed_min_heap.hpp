@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A priority queue of items (small integer handles) keyed by a frame number, whose keys can be
-/// lowered in place: the spatial index's agenda of tracks whose bound will outgrow their level.
+/// changed in place: the spatial index's agenda of tracks whose bound will outgrow their level.
 
 #include <cstddef>
 #include <cstdint>
@@ -16,14 +16,19 @@ namespace detail {
 /// grows, so a queue in steady use does not allocate.
 class IndexedMinHeap {
  public:
+  /// Marks a handle that is not listed.
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
+  /// Whether no handle is listed.
   bool empty() const noexcept { return keys_.empty(); }
+  /// Number of handles listed.
   std::size_t size() const noexcept { return keys_.size(); }
-  /// The smallest key (queue not empty) and its handle.
+  /// The smallest key (heap not empty).
   std::int64_t top_key() const noexcept { return keys_.front(); }
+  /// The handle of the smallest key (heap not empty).
   std::uint32_t top() const noexcept { return items_.front(); }
 
+  /// Whether `item` is listed.
   bool contains(std::uint32_t item) const noexcept {
     return item < where_.size() && where_[item] != none;
   }

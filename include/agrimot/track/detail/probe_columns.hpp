@@ -24,6 +24,7 @@ namespace detail {
 template <class Scalar>
 class ProbeColumns {
  public:
+  /// A point in space.
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 
   /// Holds n probes, whose values are unspecified until set().
@@ -35,6 +36,7 @@ class ProbeColumns {
     resize_with_headroom(label_, n);
   }
 
+  /// Sets probe k.
   void set(std::size_t k, const Vector3& mean, Scalar reach, int label) noexcept {
     x_[k] = mean.x();
     y_[k] = mean.y();

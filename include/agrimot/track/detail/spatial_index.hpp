@@ -26,7 +26,7 @@ namespace detail {
 
 /// Gershgorin bound max_i Σ_j |A_ij| on the largest eigenvalue of a symmetric 3x3 matrix.
 template <class Scalar>
-Scalar spread_of(const Eigen::Matrix<Scalar, 3, 3>& A) noexcept {
+Scalar gershgorin_bound(const Eigen::Matrix<Scalar, 3, 3>& A) noexcept {
   return A.cwiseAbs().rowwise().sum().maxCoeff();
 }
 
@@ -38,13 +38,14 @@ struct IndexRecord {
   static constexpr std::uint8_t free = 23;   ///< slot not in use
 
   Eigen::Matrix<Scalar, 3, 1> mean = Eigen::Matrix<Scalar, 3, 1>::Zero();  ///< position mean
-  /// Bound on the largest eigenvalue of the position covariance at `frame` (spread_of).
-  Scalar spread = 0;
-  std::int64_t frame = 0;  ///< the frame `mean` and `spread` belong to: the track's last update
-  int label = 0;
-  std::uint32_t next = CellHeadMap::none;  ///< neighbours in the list of the track's cell
-  std::uint32_t prev = CellHeadMap::none;
-  std::uint8_t level = free;
+  /// Bound on the largest eigenvalue of the position covariance at `frame` (gershgorin_bound).
+  Scalar variance_bound = 0;
+  std::int64_t frame =
+      0;          ///< the frame `mean` and `variance_bound` belong to: the track's last update
+  int label = 0;  ///< the track's class label
+  std::uint32_t next = CellHeadMap::none;  ///< next track in the list of the track's cell
+  std::uint32_t prev = CellHeadMap::none;  ///< previous track in that list
+  std::uint8_t level = free;               ///< grid level, or wide, loose or free
 };
 
 /// A hierarchy of uniform grids over track position means, one per reach class, after the
@@ -52,23 +53,27 @@ struct IndexRecord {
 ///
 /// Why a pair far apart cannot pass the gate: for cost = dᵀ Σ⁻¹ d ≤ g, |d|² ≤ g · λmax(Σ), with
 /// Σ = P (paper cost) or P + R (innovation cost), and λmax(P + R) ≤ λmax(P) + λmax(R). Each λmax
-/// is bounded by Gershgorin (spread_of). A track of a model with DeferredPrediction gains q per
-/// axis and frame, so k frames after its last update its bound is spread + k·q (times 1 + k·ε for
-/// the rounding of k additions): the index knows every track's reach without touching it.
+/// is bounded by Gershgorin (gershgorin_bound). A track of a model with DeferredPrediction gains q
+/// per axis and frame, so k frames after its last update its bound is variance_bound + k·q
+/// (times 1 + k·ε for the rounding of k additions): the index knows every track's reach without
+/// touching it.
 ///
 /// Level l holds the tracks whose bound is at most B_l = (h_l / 2)² / g, in cells of edge
 /// h_l = h_0 · 2^l; beyond the last level a track is "wide" and checked against every detection.
-/// Level changes are scheduled in a IndexedMinHeap by the frame at which the bound will exceed B_l,
-/// so a track that grows while nobody looks at it still moves up in time. A detection looks into
-/// each level's cells within sqrt(g (B_l + λmax(R))) of it; detections that share a cell of the
-/// level are looked up together. Every bound has a relative margin of 1024 ε on top, far above
+/// Level changes are scheduled in an IndexedMinHeap by the frame at which the bound will exceed
+/// B_l, so a track that grows while nobody looks at it still moves up in time. A detection looks
+/// into each level's cells within sqrt(g (B_l + λmax(R))) of it; detections that share a cell of
+/// the level are looked up together. Every bound has a relative margin of 1024 ε on top, far above
 /// the rounding of the costs it guards, so the pairs it lets through are a superset of those the
 /// gate accepts, whatever the rounding.
 template <class Scalar>
 class SpatialIndex {
  public:
+  /// What the index keeps of a track.
   using Record = IndexRecord<Scalar>;
+  /// A point in space.
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  /// Number of grid levels.
   static constexpr int levels = 21;
   /// Below this many tracks every track is checked against every detection (no grid).
   static constexpr std::size_t grid_threshold = 128;
@@ -94,7 +99,7 @@ class SpatialIndex {
     if (is_new) ++live_;
     if (gridded_ && !is_new) unlink(slot);
     r.mean = position.mean;
-    r.spread = spread_of(position.cov);
+    r.variance_bound = gershgorin_bound(position.cov);
     r.frame = frame;
     r.label = label;
     r.level = Record::loose;
@@ -175,7 +180,7 @@ class SpatialIndex {
   /// What a detection query needs of a detection, compact and in query order.
   struct Probe {
     Vector3 mean;
-    /// g (1 + margin) · spread_of(R) under the innovation cost, 0 under the paper cost.
+    /// g (1 + margin) · gershgorin_bound(R) under the innovation cost, 0 under the paper cost.
     Scalar reach;
     int label;
     std::uint32_t index;  ///< in the frame's detections
@@ -194,15 +199,15 @@ class SpatialIndex {
   static constexpr std::int64_t never = std::numeric_limits<std::int64_t>::max();
   static constexpr std::uint32_t half_range = 1u << 20;
 
-  /// The bound of `r` `now`: spread + k·q over the k frames since its update, times 1 + k·ε for
-  /// the rounding of k additions; +inf once k·ε > 1, where that factor no longer bounds it.
+  /// The bound of `r` `now`: variance_bound + k·q over the k frames since its update, times 1 + k·ε
+  /// for the rounding of k additions; +inf once k·ε > 1, where that factor no longer bounds it.
   Scalar bound_at(const Record& r, std::int64_t now) const noexcept {
-    return grown(r.spread, now - r.frame);
+    return grown(r.variance_bound, now - r.frame);
   }
-  Scalar grown(Scalar spread, std::int64_t k) const noexcept {
+  Scalar grown(Scalar variance_bound, std::int64_t k) const noexcept {
     const Scalar ke = static_cast<Scalar>(k) * eps;
     if (ke > 1) return std::numeric_limits<Scalar>::infinity();
-    return (spread + static_cast<Scalar>(k) * noise_) * (1 + ke);
+    return (variance_bound + static_cast<Scalar>(k) * noise_) * (1 + ke);
   }
 
   /// The first frame at which the bound of `r` exceeds `limit` (>= frame at which it does not).
@@ -210,12 +215,12 @@ class SpatialIndex {
     if (noise_ == 0) return never;
     const auto cut = static_cast<std::int64_t>(1 / eps) + 1;  // grown() is +inf from here on
     // Root of (s + k q)(1 + k ε) = limit, in the form without cancellation.
-    const Scalar room = limit - r.spread;
-    const Scalar a = noise_ + r.spread * eps;
+    const Scalar room = limit - r.variance_bound;
+    const Scalar a = noise_ + r.variance_bound * eps;
     const Scalar root = 2 * room / (a + std::sqrt(a * a + 4 * noise_ * eps * room));
     std::int64_t k = root < static_cast<Scalar>(cut) ? static_cast<std::int64_t>(root) : cut;
-    while (k > 0 && grown(r.spread, k) > limit) --k;
-    while (k < cut && grown(r.spread, k) <= limit) ++k;
+    while (k > 0 && grown(r.variance_bound, k) > limit) --k;
+    while (k < cut && grown(r.variance_bound, k) <= limit) ++k;
     return r.frame + k;
   }
 
@@ -246,8 +251,9 @@ class SpatialIndex {
     return pack(base_cell(p.x()) >> l, base_cell(p.y()) >> l, base_cell(p.z()) >> l);
   }
 
-  /// Interleaves the low 21 bits of x with two zero bits each (Morton order).
-  static std::uint64_t spread_bits(std::uint32_t x) noexcept {
+  /// The low 21 bits of x with two zero bits after each (the bit dilation of a Morton code: the
+  /// codes of x, y and z, shifted by 2, 1 and 0, interleave).
+  static std::uint64_t dilate_bits(std::uint32_t x) noexcept {
     std::uint64_t v = x & 0x1fffffu;
     v = (v | v << 32) & 0x1f00000000ffffULL;
     v = (v | v << 16) & 0x1f0000ff0000ffULL;
@@ -327,12 +333,12 @@ class SpatialIndex {
       const Detection<Scalar>& d = detections[j];
       Probe& p = probes_[j];
       p.mean = d.position.mean;
-      p.reach = innovation_ ? scaled_gate_ * spread_of(d.position.cov) : Scalar(0);
+      p.reach = innovation_ ? scaled_gate_ * gershgorin_bound(d.position.cov) : Scalar(0);
       p.label = d.label;
       p.index = static_cast<std::uint32_t>(j);
-      p.code = gridded_ ? spread_bits(base_cell(p.mean.x())) << 2 |
-                              spread_bits(base_cell(p.mean.y())) << 1 |
-                              spread_bits(base_cell(p.mean.z()))
+      p.code = gridded_ ? dilate_bits(base_cell(p.mean.x())) << 2 |
+                              dilate_bits(base_cell(p.mean.y())) << 1 |
+                              dilate_bits(base_cell(p.mean.z()))
                         : 0;
     }
     if (gridded_) {
@@ -421,8 +427,8 @@ class SpatialIndex {
   }
 
   /// The probes [begin, end) that the track in `slot`, of reach g (1 + margin) · bound, may pair
-  /// with: |d|² <= g (1 + margin) (bound + spread_of(R)), d as the cost computes it. The tests
-  /// come first, as bit masks, and the visits after.
+  /// with: |d|² <= g (1 + margin) (bound + gershgorin_bound(R)), d as the cost computes it. The
+  /// tests come first, as bit masks, and the visits after.
   template <class Visit>
   void visit_probes(std::uint32_t slot, std::size_t begin, std::size_t end, Scalar reach,
                     Visit& visit) {
