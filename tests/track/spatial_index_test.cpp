@@ -125,9 +125,9 @@ template <class Model>
 void compare_on_scene(TrackerConfig config, const Scene& scene, const Model& model,
                       bool index_only = false) {
   config.spatial_index = true;
-  agrimot::Tracker<double, Model> indexed(config, model);
+  agrimot::Tracker<Model> indexed(config, model);
   config.spatial_index = false;
-  agrimot::Tracker<double, Model> costed_all(config, model);
+  agrimot::Tracker<Model> costed_all(config, model);
   agrimot::test::ReferenceTracker<Model> reference(config, model);
   agrimot::FrameResult result;
   for (std::size_t f = 0; f < scene.frames.size(); ++f) {
