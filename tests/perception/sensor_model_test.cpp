@@ -16,6 +16,20 @@ TEST_CASE("ray_covariance: along the optical axis", "[perception][sensor_model]"
   CHECK((S - expected).cwiseAbs().maxCoeff() < 1e-18);
 }
 
+TEST_CASE("ray_covariance: float directions and expressions", "[perception][sensor_model]") {
+  // Along the y axis: σ∥² on (1, 1), σ⊥² on the other two diagonal entries, in float.
+  const Eigen::Matrix3f S = agrimot::ray_covariance(Eigen::Vector3f(0, 3, 0), 0.5f, 0.25f);
+  Eigen::Matrix3f expected = Eigen::Matrix3f::Zero();
+  expected.diagonal() << 0.0625f, 0.25f, 0.0625f;
+  CHECK((S - expected).cwiseAbs().maxCoeff() < 1e-7f);
+  // An expression as the direction, and the sensor model at a point given as one.
+  const Matrix3d along_z = agrimot::ray_covariance(2 * Vector3d::UnitZ(), 0.004, 0.001);
+  CHECK(along_z(2, 2) == Approx(16e-6).epsilon(1e-12));
+  CHECK(along_z(0, 0) == Approx(1e-6).epsilon(1e-12));
+  const DepthNoiseModel m = DepthNoiseModel::l515();
+  CHECK(m.covariance(0.5 * Vector3d::UnitZ()) == m.covariance(Vector3d(0, 0, 0.5)));
+}
+
 TEST_CASE("ray_covariance: a ray at 45 degrees in the x-z plane", "[perception][sensor_model]") {
   // u = (1, 0, 1)/√2: u uᵀ = ½ [[1,0,1],[0,0,0],[1,0,1]], I − u uᵀ = [[½,0,−½],[0,1,0],[−½,0,½]].
   const double a = 0.003;

@@ -317,3 +317,56 @@ TEST_CASE("fit_sphere: bad input throws InvalidArgument", "[perception][sphere_f
   o.max_iterations = -1;
   CHECK_THROWS_AS(fit_sphere(pts, o), agrimot::InvalidArgument);
 }
+
+namespace {
+
+std::vector<Eigen::Vector3f> to_float(const std::vector<Vector3d>& pts) {
+  std::vector<Eigen::Vector3f> out;
+  for (const Vector3d& p : pts) out.push_back(p.cast<float>());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("fit_sphere on float points: computed in float, within float rounding of the sphere",
+          "[perception][sphere_fit]") {
+  std::mt19937_64 rng(11);
+  const Vector3d c = centre_at(0.4);
+  // Float rounds a point 0.4 m away to about 3e-8 m; the fit amplifies that by the cap's
+  // conditioning, so a noise-free 30 % cap is asked for the sphere to 1e-5 m.
+  const std::vector<Eigen::Vector3f> exact = to_float(sample_cap(c, 0.02, 0.3, 200, 0, rng));
+  for (const SphereFitOptions& o : {SphereFitOptions{}, range_options()}) {
+    const agrimot::SphereFitf fit = fit_sphere(exact, o);
+    REQUIRE(fit.ok());
+    CHECK((fit.center.cast<double>() - c).norm() < 1e-5);
+    CHECK(fit.radius == Approx(0.02).margin(1e-5));
+    CHECK(fit.inliers.size() == exact.size());
+    CHECK(fit.center_cov.allFinite());
+  }
+  // 1 mm range noise and 20 % leaf points, RANSAC: the double fit's 3 mm bound holds.
+  std::vector<Vector3d> noisy = sample_cap(c, 0.025, 0.6, 800, 0.001, rng);
+  for (const Vector3d& p : sample_leaf(c, 0.025, 0.025, 0.01, 200, rng)) noisy.push_back(p);
+  const agrimot::SphereFitf robust = fit_sphere(to_float(noisy), ransac_options());
+  REQUIRE(robust.ok());
+  CHECK((robust.center.cast<double>() - c).norm() < 0.003);
+  CHECK(robust.radius == Approx(0.025).margin(0.003));
+  CHECK(robust.inliers.size() < noisy.size());
+}
+
+TEST_CASE("fit_sphere on float points: degenerate sets and bad input as for double",
+          "[perception][sphere_fit]") {
+  std::vector<Eigen::Vector3f> circle;
+  for (int k = 0; k < 12; ++k) {
+    const double phi = 2 * agrimot_test::pi * k / 12;
+    circle.push_back(
+        Vector3d(0.1 + 0.03 * std::cos(phi), -0.2 + 0.03 * std::sin(phi), 0.5).cast<float>());
+  }
+  // In float the circle's flatness is only resolved to rounding: a tolerance above float's.
+  SphereFitOptions o;
+  o.degeneracy_tolerance = 1e-6;
+  CHECK(fit_sphere(circle, o).status == SphereFitStatus::coplanar);
+  CHECK(fit_sphere(std::vector<Eigen::Vector3f>(3, Eigen::Vector3f(0, 0, 1))).status ==
+        SphereFitStatus::too_few_points);
+  circle[4].x() = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_AS(fit_sphere(circle), agrimot::InvalidArgument);
+}

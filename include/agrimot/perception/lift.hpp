@@ -142,10 +142,12 @@ struct LiftResult {
 namespace detail {
 
 /// Throws InvalidArgument unless T is finite with an orthonormal, right-handed rotation (1e-6).
-inline void check_pose(const Eigen::Isometry3d& T) {
+template <class Scalar, int Mode, int Options>
+void check_pose(const Eigen::Transform<Scalar, 3, Mode, Options>& T) {
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
   require_finite(T.matrix(), "lift: T_rob_cam");
-  const Eigen::Matrix3d R = T.linear();
-  const double off = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const Matrix3 R = T.linear();
+  const Scalar off = (R.transpose() * R - Matrix3::Identity()).cwiseAbs().maxCoeff();
   if (off > 1e-6 || R.determinant() < 0) {
     throw InvalidArgument("lift: T_rob_cam's rotation is not orthonormal and right-handed");
   }
@@ -222,17 +224,20 @@ struct CameraPosition {
 
 /// Every point when there are at most `limit` (or limit is 0), else `limit` of them evenly
 /// spaced through the list, the first included.
-inline std::vector<Eigen::Vector3d> evenly_thinned(const std::vector<Eigen::Vector3d>& pts,
-                                                   std::size_t limit) {
+template <class Point>
+std::vector<Point> evenly_thinned(const std::vector<Point>& pts, std::size_t limit) {
   if (limit == 0 || pts.size() <= limit) return pts;
-  std::vector<Eigen::Vector3d> kept;
+  std::vector<Point> kept;
   kept.reserve(limit);
   for (std::size_t k = 0; k < limit; ++k) kept.push_back(pts[k * pts.size() / limit]);
   return kept;
 }
 
 /// Sphere centre when the fit is valid, else the (offset-corrected) centroid; with covariance.
-inline CameraPosition locate(const std::vector<Eigen::Vector3d>& pts, const LiftConfig& config) {
+/// Point is lift's Eigen::Vector3d: a template, so that the sphere fit is compiled only by the
+/// translation units that instantiate lift.
+template <class Point>
+CameraPosition locate(const std::vector<Point>& pts, const LiftConfig& config) {
   const Eigen::Vector3d mean = mean_of_points(pts);
   const SphereFit fit = pts.size() > config.max_fit_points && config.max_fit_points > 0
                             ? fit_sphere(evenly_thinned(pts, config.max_fit_points), config.fit)

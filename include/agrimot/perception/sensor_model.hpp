@@ -14,19 +14,24 @@
 
 namespace agrimot {
 
-/// Covariance with standard deviation `sigma_along` along `direction` (any non-zero length) and
-/// `sigma_across` in the plane perpendicular to it: σ∥² u uᵀ + σ⊥² (I − u uᵀ), u =
-/// direction/|direction|.
-inline Eigen::Matrix3d ray_covariance(const Eigen::Vector3d& direction, double sigma_along,
-                                      double sigma_across) {
-  const double norm = direction.norm();
+/// Covariance with standard deviation `sigma_along` along `direction` (a 3-vector of any
+/// non-zero length, or an expression of one) and `sigma_across` in the plane perpendicular to it:
+/// σ∥² u uᵀ + σ⊥² (I − u uᵀ), u = direction/|direction|. Computed in the direction's scalar.
+template <class Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> ray_covariance(
+    const Eigen::MatrixBase<Derived>& direction, typename Derived::Scalar sigma_along,
+    typename Derived::Scalar sigma_across) {
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
+  using Scalar = typename Derived::Scalar;
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  const Scalar norm = direction.norm();
   if (!(norm > 0) || !std::isfinite(norm)) {
     throw InvalidArgument("ray_covariance: direction must be finite and non-zero");
   }
-  const Eigen::Vector3d u = direction / norm;
-  const Eigen::Matrix3d along = u * u.transpose();
+  const Eigen::Matrix<Scalar, 3, 1> u = direction / norm;
+  const Matrix3 along = u * u.transpose();
   return sigma_along * sigma_along * along +
-         sigma_across * sigma_across * (Eigen::Matrix3d::Identity() - along);
+         sigma_across * sigma_across * (Matrix3::Identity() - along);
 }
 
 /// Noise of one measured position at range d (distance from the camera centre, metres):
@@ -51,10 +56,13 @@ struct DepthNoiseModel {
   }
   double lateral_sigma(double range) const noexcept { return lateral_sigma_slope * range; }
 
-  /// Covariance (camera frame, m²) of a position measured at `p_cam`.
-  Eigen::Matrix3d covariance(const Eigen::Vector3d& p_cam) const {
-    const double d = p_cam.norm();
-    return ray_covariance(p_cam, range_sigma(d), lateral_sigma(d)) +
+  /// Covariance (camera frame, m²) of a position measured at `p_cam` (a double 3-vector, or an
+  /// expression of one).
+  template <class Derived>
+  Eigen::Matrix3d covariance(const Eigen::MatrixBase<Derived>& p_cam) const {
+    const Eigen::Vector3d p = p_cam;
+    const double d = p.norm();
+    return ray_covariance(p, range_sigma(d), lateral_sigma(d)) +
            extrinsic_sigma * extrinsic_sigma * Eigen::Matrix3d::Identity();
   }
 

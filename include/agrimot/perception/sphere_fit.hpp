@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -69,69 +70,93 @@ struct SphereFitOptions {
   std::uint64_t seed = 1;
 };
 
-/// Result of fit_sphere. When status is not ok, center holds the mean of the points (zero for
+/// Result of fit_sphere on points of type Eigen::Matrix<Scalar, 3, 1>: SphereFit for double,
+/// SphereFitf for float. When status is not ok, center holds the mean of the points (zero for
 /// none), radius, rms and center_cov are zero and inliers is empty: defined, never NaN.
-struct SphereFit {
+template <class Scalar>
+struct BasicSphereFit {
+  /// The points' and the centre's type.
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  /// The centre covariance's type.
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+
+  /// ok, or why no sphere was fitted.
   SphereFitStatus status = SphereFitStatus::too_few_points;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  double radius = 0;
+  /// Centre of the sphere (the points' unit).
+  Vector3 center = Vector3::Zero();
+  /// Radius of the sphere.
+  Scalar radius = 0;
   /// Root mean square of the inliers' residuals (options.residual) at the solution.
-  double rms = 0;
+  Scalar rms = 0;
   /// Indices (into the input) of the points the fit used: all of them without RANSAC.
   std::vector<std::size_t> inliers;
   /// Covariance of the centre: residual variance s² = Σe²/(n − 4) times the centre block of the
   /// inverse Gauss–Newton matrix (JᵀJ)⁻¹ of the residuals at the solution. Large along the view
   /// ray for small caps.
-  Eigen::Matrix3d center_cov = Eigen::Matrix3d::Zero();
+  Matrix3 center_cov = Matrix3::Zero();
   /// Levenberg–Marquardt iterations of the final fit (both stages with range residuals).
   int iterations = 0;
 
+  /// Whether a sphere was fitted (status ok).
   bool ok() const noexcept { return status == SphereFitStatus::ok; }
 };
 
+/// Sphere fit of double points.
+using SphereFit = BasicSphereFit<double>;
+/// Sphere fit of float points, computed in float.
+using SphereFitf = BasicSphereFit<float>;
+
+// Every function below that solves or decomposes a matrix is a template on the points' scalar, so
+// that Eigen's eigensolvers and LDLᵀ are compiled only by the translation units that fit spheres,
+// not by every one that includes this header.
 namespace detail {
 
+template <class Scalar>
 struct SphereEstimate {
   SphereFitStatus status = SphereFitStatus::ok;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  double radius = 0;
+  Eigen::Matrix<Scalar, 3, 1> center = Eigen::Matrix<Scalar, 3, 1>::Zero();
+  Scalar radius = 0;
 };
 
-inline Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3d>& pts,
-                               const std::vector<std::size_t>& idx) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 1> mean_of(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                    const std::vector<std::size_t>& idx) {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  Vector3 sum = Vector3::Zero();
   for (std::size_t i : idx) sum += pts[i];
-  return idx.empty() ? sum : Eigen::Vector3d(sum / static_cast<double>(idx.size()));
+  return idx.empty() ? sum : Vector3(sum / static_cast<Scalar>(idx.size()));
 }
 
 /// Closed-form algebraic fit |p|² = 2 pᵀc + d of the points `idx`. The points are centred on
 /// their mean m and scaled by their rms distance s to it, u = (p − m)/s; as Σu = 0 the normal
 /// equations decouple into d = mean |u|² = 1 and M c = g with M = mean u uᵀ and
 /// g = mean u|u|² / 2, a well-conditioned 3 × 3 system whose eigenvalues also reveal degeneracy.
-inline SphereEstimate algebraic_sphere(const std::vector<Eigen::Vector3d>& pts,
-                                       const std::vector<std::size_t>& idx, double tolerance) {
-  const double n = static_cast<double>(idx.size());
-  const Eigen::Vector3d m = mean_of(pts, idx);
-  double ss = 0;
+template <class Scalar>
+SphereEstimate<Scalar> algebraic_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                        const std::vector<std::size_t>& idx, Scalar tolerance) {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  const Scalar n = static_cast<Scalar>(idx.size());
+  const Vector3 m = mean_of(pts, idx);
+  Scalar ss = 0;
   for (std::size_t i : idx) ss += (pts[i] - m).squaredNorm();
-  const double s = std::sqrt(ss / n);
+  const Scalar s = std::sqrt(ss / n);
   if (!(s > 0)) return {SphereFitStatus::collinear, m, 0};
 
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  Matrix3 M = Matrix3::Zero();
+  Vector3 g = Vector3::Zero();
   for (std::size_t i : idx) {
-    const Eigen::Vector3d u = (pts[i] - m) / s;
+    const Vector3 u = (pts[i] - m) / s;
     M.noalias() += u * u.transpose();
     g += u * u.squaredNorm();
   }
   M /= n;
   g /= 2 * n;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
-  const Eigen::Vector3d& lambda = eig.eigenvalues();  // ascending; they sum to 1
+  const Eigen::SelfAdjointEigenSolver<Matrix3> eig(M);
+  const Vector3& lambda = eig.eigenvalues();  // ascending; they sum to 1
   if (lambda(1) <= tolerance * lambda(2)) return {SphereFitStatus::collinear, m, 0};
   if (lambda(0) <= tolerance * lambda(2)) return {SphereFitStatus::coplanar, m, 0};
-  const Eigen::Vector3d c =
-      eig.eigenvectors() * (eig.eigenvectors().transpose() * g).cwiseQuotient(lambda);
+  const Vector3 c = eig.eigenvectors() * (eig.eigenvectors().transpose() * g).cwiseQuotient(lambda);
   return {SphereFitStatus::ok, m + s * c, s * std::sqrt(1 + c.squaredNorm())};
 }
 
@@ -140,78 +165,88 @@ inline SphereEstimate algebraic_sphere(const std::vector<Eigen::Vector3d>& pts,
 /// meets the sphere first at t = s − √D and e = |p| − t. A ray that misses (D < 0) gets
 /// e = (|p| − s) ± √−D, the sign of |p| − s: continuous at D = 0, and never smaller in size than
 /// at grazing incidence, so a candidate cannot lower its cost by letting rays miss.
-inline double sphere_residual(const Eigen::Vector3d& p, const Eigen::Vector3d& c, double r,
-                              SphereResidual kind, Eigen::Vector4d* j) {
+template <class Scalar>
+Scalar sphere_residual(const Eigen::Matrix<Scalar, 3, 1>& p, const Eigen::Matrix<Scalar, 3, 1>& c,
+                       Scalar r, SphereResidual kind, Eigen::Matrix<Scalar, 4, 1>* j) {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   if (kind == SphereResidual::surface) {
-    const Eigen::Vector3d d = p - c;
-    const double dist = d.norm();
+    const Vector3 d = p - c;
+    const Scalar dist = d.norm();
     if (j != nullptr) {
-      *j << (dist > 0 ? Eigen::Vector3d(-d / dist) : Eigen::Vector3d::Zero()), -1;
+      *j << (dist > 0 ? Vector3(-d / dist) : Vector3::Zero()), Scalar(-1);
     }
     return dist - r;
   }
-  const double range = p.norm();
-  const Eigen::Vector3d v = p / range;
-  const double s = v.dot(c);
-  const double D = r * r - c.squaredNorm() + s * s;
-  const double q = std::sqrt(std::abs(D));
+  const Scalar range = p.norm();
+  const Vector3 v = p / range;
+  const Scalar s = v.dot(c);
+  const Scalar D = r * r - c.squaredNorm() + s * s;
+  const Scalar q = std::sqrt(std::abs(D));
   // e = (range − s) + sign·√|D|; ∂√|D| = ±∂D / (2√|D|), ∂D/∂c = 2(s v − c), ∂D/∂r = 2r.
-  const double sign = D >= 0 ? 1.0 : (range >= s ? -1.0 : 1.0);
-  const double e = D >= 0 ? range - s + q : range - s - sign * q;
+  const Scalar sign = D >= 0 ? Scalar(1) : (range >= s ? Scalar(-1) : Scalar(1));
+  const Scalar e = D >= 0 ? range - s + q : range - s - sign * q;
   if (j != nullptr) {
-    const double q_safe = std::max(q, 1e-12 * r);
+    const Scalar q_safe = std::max(q, Scalar(1e-12) * r);
     *j << -v + sign * (s * v - c) / q_safe, sign * r / q_safe;
   }
   return e;
 }
 
-inline double sphere_cost(const std::vector<Eigen::Vector3d>& pts,
-                          const std::vector<std::size_t>& idx, const Eigen::Vector3d& c, double r,
-                          SphereResidual kind) {
-  double cost = 0;
+template <class Scalar>
+Scalar sphere_cost(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                   const std::vector<std::size_t>& idx, const Eigen::Matrix<Scalar, 3, 1>& c,
+                   Scalar r, SphereResidual kind) {
+  Scalar cost = 0;
   for (std::size_t i : idx) {
-    const double e = sphere_residual(pts[i], c, r, kind, nullptr);
+    const Scalar e = sphere_residual<Scalar>(pts[i], c, r, kind, nullptr);
     cost += e * e;
   }
   return cost;
 }
 
 /// Gauss–Newton matrix A = JᵀJ and gradient g = Jᵀe of the residuals with respect to (c, r).
-inline void sphere_normal_equations(const std::vector<Eigen::Vector3d>& pts,
-                                    const std::vector<std::size_t>& idx, const Eigen::Vector3d& c,
-                                    double r, SphereResidual kind, Eigen::Matrix4d& A,
-                                    Eigen::Vector4d& g) {
+template <class Scalar>
+void sphere_normal_equations(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                             const std::vector<std::size_t>& idx,
+                             const Eigen::Matrix<Scalar, 3, 1>& c, Scalar r, SphereResidual kind,
+                             Eigen::Matrix<Scalar, 4, 4>& A, Eigen::Matrix<Scalar, 4, 1>& g) {
   A.setZero();
   g.setZero();
-  Eigen::Vector4d j;
+  Eigen::Matrix<Scalar, 4, 1> j;
   for (std::size_t i : idx) {
-    const double e = sphere_residual(pts[i], c, r, kind, &j);
+    const Scalar e = sphere_residual(pts[i], c, r, kind, &j);
     A.noalias() += j * j.transpose();
     g += e * j;
   }
 }
 
+template <class Scalar>
 struct RefinedSphere {
-  Eigen::Vector3d center;
-  double radius;
-  double cost;
-  Eigen::Matrix4d A;  // JᵀJ at the solution
+  Eigen::Matrix<Scalar, 3, 1> center;
+  Scalar radius;
+  Scalar cost;
+  Eigen::Matrix<Scalar, 4, 4> A;  // JᵀJ at the solution
   int iterations;
 };
 
 /// Levenberg–Marquardt on the residuals of `kind`, Marquardt's diagonal scaling; steps that do
 /// not lower the cost or would make the radius non-positive are refused and the damping raised.
-inline RefinedSphere refine_sphere(const std::vector<Eigen::Vector3d>& pts,
-                                   const std::vector<std::size_t>& idx, const Eigen::Vector3d& c0,
-                                   double r0, SphereResidual kind,
-                                   const SphereFitOptions& options) {
-  constexpr double lambda_max = 1e16;
-  Eigen::Vector3d c = c0;
-  double r = r0;
-  double cost = sphere_cost(pts, idx, c, r, kind);
-  double lambda = 1e-3;
-  Eigen::Matrix4d A;
-  Eigen::Vector4d g;
+template <class Scalar>
+RefinedSphere<Scalar> refine_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                    const std::vector<std::size_t>& idx,
+                                    const Eigen::Matrix<Scalar, 3, 1>& c0, Scalar r0,
+                                    SphereResidual kind, const SphereFitOptions& options) {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
+  using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
+  const Scalar lambda_max = Scalar(1e16);
+  const Scalar step_tolerance = static_cast<Scalar>(options.step_tolerance);
+  Vector3 c = c0;
+  Scalar r = r0;
+  Scalar cost = sphere_cost(pts, idx, c, r, kind);
+  Scalar lambda = Scalar(1e-3);
+  Matrix4 A;
+  Vector4 g;
   int it = 0;
   bool converged = false;
   while (it < options.max_iterations && !converged) {
@@ -219,26 +254,26 @@ inline RefinedSphere refine_sphere(const std::vector<Eigen::Vector3d>& pts,
     sphere_normal_equations(pts, idx, c, r, kind, A, g);
     bool moved = false;
     while (lambda <= lambda_max && !moved && !converged) {
-      Eigen::Matrix4d damped = A;
+      Matrix4 damped = A;
       damped.diagonal() *= 1 + lambda;
-      const Eigen::Vector4d delta = damped.ldlt().solve(-g);
+      const Vector4 delta = damped.ldlt().solve(-g);
       if (!delta.allFinite()) {
         lambda *= 10;
         continue;
       }
-      if (delta.norm() <= options.step_tolerance * r) {
+      if (delta.norm() <= step_tolerance * r) {
         converged = true;
         continue;
       }
-      const Eigen::Vector3d c_new = c + delta.head<3>();
-      const double r_new = r + delta(3);
-      const double cost_new = r_new > 0 ? sphere_cost(pts, idx, c_new, r_new, kind)
-                                        : std::numeric_limits<double>::infinity();
+      const Vector3 c_new = c + delta.template head<3>();
+      const Scalar r_new = r + delta(3);
+      const Scalar cost_new = r_new > 0 ? sphere_cost(pts, idx, c_new, r_new, kind)
+                                        : std::numeric_limits<Scalar>::infinity();
       if (cost_new < cost) {
         c = c_new;
         r = r_new;
         cost = cost_new;
-        lambda = std::max(lambda / 10, 1e-12);
+        lambda = std::max(lambda / 10, Scalar(1e-12));
         moved = true;
       } else {
         lambda *= 10;
@@ -252,17 +287,20 @@ inline RefinedSphere refine_sphere(const std::vector<Eigen::Vector3d>& pts,
 
 /// s² (JᵀJ)⁻¹, centre block. Eigenvalues of JᵀJ are floored at 1e-14 of the largest, so a nearly
 /// flat cap gives a very large but finite covariance.
-inline Eigen::Matrix3d sphere_center_covariance(const Eigen::Matrix4d& A, double cost,
-                                                std::size_t n) {
-  if (n <= 4) return Eigen::Matrix3d::Zero();
-  const double s2 = cost / static_cast<double>(n - 4);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(A);
-  const double floor = 1e-14 * eig.eigenvalues().maxCoeff();
-  const Eigen::Vector4d inv = eig.eigenvalues().cwiseMax(floor).cwiseInverse();
-  const Eigen::Matrix4d cov =
-      s2 * eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
-  const Eigen::Matrix3d cc = cov.topLeftCorner<3, 3>();
-  return 0.5 * (cc + cc.transpose());
+template <class Scalar>
+Eigen::Matrix<Scalar, 3, 3> sphere_center_covariance(const Eigen::Matrix<Scalar, 4, 4>& A,
+                                                     Scalar cost, std::size_t n) {
+  using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
+  if (n <= 4) return Matrix3::Zero();
+  const Scalar s2 = cost / static_cast<Scalar>(n - 4);
+  const Eigen::SelfAdjointEigenSolver<Matrix4> eig(A);
+  const Scalar floor = Scalar(1e-14) * eig.eigenvalues().maxCoeff();
+  const Vector4 inv = eig.eigenvalues().cwiseMax(floor).cwiseInverse();
+  const Matrix4 cov = s2 * eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+  const Matrix3 cc = cov.template topLeftCorner<3, 3>();
+  return Scalar(0.5) * (cc + cc.transpose());
 }
 
 /// Uniform index below n from a 64-bit engine by rejection, so the sequence depends on the
@@ -277,14 +315,18 @@ inline std::size_t uniform_index(std::mt19937_64& engine, std::size_t n) {
 
 /// MSAC: the candidate through 4 random points with the least truncated squared distance
 /// Σ min(e², t²) wins. Returns its inliers (|e| ≤ t); empty when no candidate qualified.
-inline std::vector<std::size_t> ransac_sphere_inliers(const std::vector<Eigen::Vector3d>& pts,
-                                                      const SphereFitOptions& options) {
+template <class Scalar>
+std::vector<std::size_t> ransac_sphere_inliers(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                               const SphereFitOptions& options) {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   const std::size_t n = pts.size();
-  const double t2 = options.inlier_threshold * options.inlier_threshold;
+  const Scalar t = static_cast<Scalar>(options.inlier_threshold);
+  const Scalar t2 = t * t;
+  const Scalar tolerance = static_cast<Scalar>(options.degeneracy_tolerance);
   std::mt19937_64 engine(options.seed);
   std::vector<std::size_t> sample(4);
   std::vector<std::size_t> best;
-  double best_score = std::numeric_limits<double>::infinity();
+  Scalar best_score = std::numeric_limits<Scalar>::infinity();
   long needed = options.ransac_max_samples;
   for (long drawn = 0; drawn < needed; ++drawn) {
     for (std::size_t k = 0; k < 4; ++k) {
@@ -295,21 +337,21 @@ inline std::vector<std::size_t> ransac_sphere_inliers(const std::vector<Eigen::V
         for (std::size_t q = 0; q < k; ++q) repeated = repeated || sample[q] == sample[k];
       }
     }
-    const SphereEstimate s = algebraic_sphere(pts, sample, options.degeneracy_tolerance);
+    const SphereEstimate<Scalar> s = algebraic_sphere(pts, sample, tolerance);
     if (s.status != SphereFitStatus::ok || s.radius < options.min_radius ||
         s.radius > options.max_radius) {
       continue;
     }
-    double score = 0;
-    for (const Eigen::Vector3d& p : pts) {
-      const double e = (p - s.center).norm() - s.radius;
+    Scalar score = 0;
+    for (const Vector3& p : pts) {
+      const Scalar e = (p - s.center).norm() - s.radius;
       score += std::min(e * e, t2);
     }
     if (!(score < best_score)) continue;
     best_score = score;
     best.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      const double e = (pts[i] - s.center).norm() - s.radius;
+      const Scalar e = (pts[i] - s.center).norm() - s.radius;
       if (e * e <= t2) best.push_back(i);
     }
     const double w = static_cast<double>(best.size()) / static_cast<double>(n);
@@ -321,8 +363,9 @@ inline std::vector<std::size_t> ransac_sphere_inliers(const std::vector<Eigen::V
   return best;
 }
 
-inline void check_sphere_fit_input(const std::vector<Eigen::Vector3d>& pts,
-                                   const SphereFitOptions& o) {
+template <class Scalar>
+void check_sphere_fit_input(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                            const SphereFitOptions& o) {
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!pts[i].allFinite()) {
       throw InvalidArgument("fit_sphere: point " + std::to_string(i) + " is not finite");
@@ -351,18 +394,21 @@ inline void check_sphere_fit_input(const std::vector<Eigen::Vector3d>& pts,
 
 }  // namespace detail
 
-/// Fits a sphere to `pts` (see SphereFitOptions and SphereFit): algebraic least squares, then
+/// Fits a sphere to `pts` (see SphereFitOptions and BasicSphereFit): algebraic least squares, then
 /// geometric refinement by Levenberg–Marquardt (surface distances, then range residuals when
 /// options.residual says so); with options.ransac, first a seeded MSAC search,
 /// then the fit on its inliers, re-selecting the inliers of the refined sphere until they settle.
+/// Computed in the points' scalar (double, or float); a braced list of points is double.
 /// Throws InvalidArgument on a non-finite point or invalid options.
-inline SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& pts,
-                            const SphereFitOptions& options = {}) {
+template <class Scalar = double>
+BasicSphereFit<Scalar> fit_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                  const SphereFitOptions& options = {}) {
+  static_assert(std::is_floating_point<Scalar>::value, "fit_sphere: points of float or double");
   constexpr int max_reselections = 5;
   detail::check_sphere_fit_input(pts, options);
   std::vector<std::size_t> idx(pts.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  SphereFit fit;
+  BasicSphereFit<Scalar> fit;
   fit.center = detail::mean_of(pts, idx);
   if (pts.size() < 4) return fit;
   if (options.ransac) {
@@ -372,15 +418,16 @@ inline SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& pts,
       return fit;
     }
   }
+  const Scalar tolerance = static_cast<Scalar>(options.degeneracy_tolerance);
+  const Scalar t = static_cast<Scalar>(options.inlier_threshold);
   for (int round = 0;; ++round) {
-    const detail::SphereEstimate start =
-        detail::algebraic_sphere(pts, idx, options.degeneracy_tolerance);
+    const detail::SphereEstimate<Scalar> start = detail::algebraic_sphere(pts, idx, tolerance);
     if (start.status != SphereFitStatus::ok) {
       fit.status = start.status;
       return fit;
     }
-    detail::RefinedSphere refined = detail::refine_sphere(pts, idx, start.center, start.radius,
-                                                          SphereResidual::surface, options);
+    detail::RefinedSphere<Scalar> refined = detail::refine_sphere(
+        pts, idx, start.center, start.radius, SphereResidual::surface, options);
     if (options.residual == SphereResidual::range) {
       const int surface_iterations = refined.iterations;
       refined = detail::refine_sphere(pts, idx, refined.center, refined.radius,
@@ -389,7 +436,6 @@ inline SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& pts,
     }
     std::vector<std::size_t> reselected;
     if (options.ransac) {
-      const double t = options.inlier_threshold;
       for (std::size_t i = 0; i < pts.size(); ++i) {
         if (std::abs((pts[i] - refined.center).norm() - refined.radius) <= t) {
           reselected.push_back(i);
@@ -400,7 +446,7 @@ inline SphereFit fit_sphere(const std::vector<Eigen::Vector3d>& pts,
       fit.status = SphereFitStatus::ok;
       fit.center = refined.center;
       fit.radius = refined.radius;
-      fit.rms = std::sqrt(refined.cost / static_cast<double>(idx.size()));
+      fit.rms = std::sqrt(refined.cost / static_cast<Scalar>(idx.size()));
       fit.center_cov = detail::sphere_center_covariance(refined.A, refined.cost, idx.size());
       fit.iterations = refined.iterations;
       fit.inliers = std::move(idx);
