@@ -160,8 +160,10 @@ class BipartiteComponents {
   /// they meet keeps the sets disjoint, so a set that missed the column's rows misses the merged
   /// set too, and one pass over the sets per column suffices. A column belongs to the set of any
   /// of its rows. These few word operations replace the union-find's chains of parent links:
-  /// under the paper's model (BM_StepPlant, preset paper: 29 rows, 15 columns, one component of
-  /// about 100 pairs per frame) the step took 9 % longer with the union-find.
+  /// under the paper's model (BM_StepPlant, preset paper: 29 rows, 15 columns, nearly all of about
+  /// 100 pairs in one component) a step took 8.98 µs with the union-find and 8.21 µs with the
+  /// masks (the smallest of six medians, the two builds run in turn); under `recommended`, whose
+  /// components are mostly one row, the two are alike.
   void label_by_masks() {
     row_sets_.clear();
     for (const std::uint64_t rows : col_rows_) {

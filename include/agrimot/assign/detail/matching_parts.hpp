@@ -48,48 +48,15 @@ class MatchingSplit {
     assign_with_headroom(col_part_, static_cast<std::size_t>(cols), perfect);
 
     // Free rows, over allowed pairs to columns, back along matched pairs to rows. A reached
-    // column is matched, or the matching would not be maximum.
-    queue_.clear();
-    for (int i = 0; i < rows; ++i) {
-      if (row_to_col[i] < 0) {
-        at(row_part_, i) = surplus_rows;
-        queue_.push_back(i);
-      }
-    }
-    for (std::size_t q = 0; q < queue_.size(); ++q) {
-      const int i = queue_[q];
-      for (int j = 0; j < cols; ++j) {
-        if (!allowed(i, j) || at(col_part_, j) != perfect) continue;
-        at(col_part_, j) = surplus_rows;
-        const int r = at(col_to_row_, j);
-        if (r >= 0 && at(row_part_, r) == perfect) {
-          at(row_part_, r) = surplus_rows;
-          queue_.push_back(r);
-        }
-      }
-    }
-
-    // The same from the free columns; it cannot meet the first search without an augmenting
-    // path.
-    queue_.clear();
-    for (int j = 0; j < cols; ++j) {
-      if (at(col_to_row_, j) < 0) {
-        at(col_part_, j) = surplus_cols;
-        queue_.push_back(j);
-      }
-    }
-    for (std::size_t q = 0; q < queue_.size(); ++q) {
-      const int j = queue_[q];
-      for (int i = 0; i < rows; ++i) {
-        if (!allowed(i, j) || at(row_part_, i) != perfect) continue;
-        at(row_part_, i) = surplus_cols;
-        const int k = row_to_col[i];
-        if (k >= 0 && at(col_part_, k) == perfect) {
-          at(col_part_, k) = surplus_cols;
-          queue_.push_back(k);
-        }
-      }
-    }
+    // column is matched, or the matching would not be maximum. Then the same from the free
+    // columns; it cannot meet the first search without an augmenting path.
+    search(
+        surplus_rows, rows, cols, allowed, [&](int i) { return row_to_col[i]; },
+        [&](int j) { return at(col_to_row_, j); }, row_part_, col_part_);
+    search(
+        surplus_cols, cols, rows, [&](int j, int i) { return allowed(i, j); },
+        [&](int j) { return at(col_to_row_, j); }, [&](int i) { return row_to_col[i]; }, col_part_,
+        row_part_);
   }
 
   /// Part of row i of the last split().
@@ -98,6 +65,35 @@ class MatchingSplit {
   MatchingPart col_part(int j) const { return at(col_part_, j); }
 
  private:
+  /// One alternating breadth-first search, written for rows and columns alike: from the free
+  /// nodes of side A (a_count of them, a_match(a) = -1) over allowed(a, b) to side B, and from a
+  /// reached b back along its matched pair b_match(b) to A; whatever it reaches, still in
+  /// `perfect`, is labelled `part`.
+  template <class Allowed, class AMatch, class BMatch>
+  void search(MatchingPart part, int a_count, int b_count, Allowed allowed, AMatch a_match,
+              BMatch b_match, std::vector<MatchingPart>& a_part,
+              std::vector<MatchingPart>& b_part) {
+    queue_.clear();
+    for (int a = 0; a < a_count; ++a) {
+      if (a_match(a) < 0) {
+        at(a_part, a) = part;
+        queue_.push_back(a);
+      }
+    }
+    for (std::size_t q = 0; q < queue_.size(); ++q) {
+      const int a = queue_[q];
+      for (int b = 0; b < b_count; ++b) {
+        if (!allowed(a, b) || at(b_part, b) != perfect) continue;
+        at(b_part, b) = part;
+        const int next = b_match(b);
+        if (next >= 0 && at(a_part, next) == perfect) {
+          at(a_part, next) = part;
+          queue_.push_back(next);
+        }
+      }
+    }
+  }
+
   std::vector<int> col_to_row_, queue_;
   std::vector<MatchingPart> row_part_, col_part_;
 };

@@ -27,8 +27,8 @@ namespace detail {
 /// row i only and at cost 0, as if listed: a row may stay unassigned at cost 0. Such a column
 /// joins only its row's component and comes after the component's other columns, in row order,
 /// so each sub-problem is the one solve_assignment poses on the matrix with those columns listed.
-/// A row with no other pair takes its own column; it is left out, and row_to_col() says -1 for
-/// it as for any row matched to its own column.
+/// A row with no other pair takes its own column and is left out; a row matched to its own column
+/// is unassigned, in the Assignment and in assigned() alike.
 class SparseSolver {
  public:
   /// Starts a problem of `rows` x `cols` with no pairs, and room for `max_pairs` of them.
