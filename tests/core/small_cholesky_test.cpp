@@ -28,6 +28,24 @@ TEST_CASE("a 3 x 3 factor worked by hand, and solves with it", "[core]") {
   CHECK(B.col(1) == Eigen::Vector3d(2, -2, 4));
 }
 
+TEST_CASE("the hand-worked 3 x 3 factor in float", "[core]") {
+  // The matrix above: every entry of L and of the solves is a small integer, exact in float.
+  Eigen::Matrix3f A;
+  A << 4, 2, 2, 2, 5, 3, 2, 3, 6;
+  Eigen::Matrix3f L;
+  L << 2, 0, 0, 1, 2, 0, 1, 1, 2;
+  const SmallCholesky<float, 3> chol(A);
+  REQUIRE(chol.ok());
+  CHECK(chol.factor() == L);
+  CHECK(chol.solve_lower(Eigen::Vector3f(6, 3, 11)) == Eigen::Vector3f(3, 0, 4));
+  Eigen::Vector3f b(6, 3, 11);
+  chol.solve_in_place(b);
+  CHECK(b == Eigen::Vector3f(1, -1, 2));
+  Eigen::Matrix2f indefinite;
+  indefinite << 1, 2, 2, 1;
+  CHECK_FALSE((SmallCholesky<float, 2>(indefinite).ok()));
+}
+
 TEST_CASE("indefinite, singular and non-finite matrices are reported", "[core]") {
   Eigen::Matrix2d indefinite;
   indefinite << 1, 2, 2, 1;

@@ -97,6 +97,15 @@ TEST_CASE("validate: mean and covariance of a Gaussian") {
   CHECK_NOTHROW(agrimot::validate(good, "detection"));
   CHECK_NOTHROW(agrimot::validate(
       agrimot::Gaussian3f{good.mean.cast<float>(), good.cov.cast<float>()}, "detection"));
+  // In float the symmetry tolerance is √ε = 3.5e-4 of the largest entry: an asymmetry of 1e-5
+  // of it passes, one of 1e-3 does not.
+  agrimot::Gaussian3f single{good.mean.cast<float>(), good.cov.cast<float>()};
+  const float largest = single.cov.cwiseAbs().maxCoeff();
+  single.cov(1, 0) += 1e-5f * largest;
+  CHECK_NOTHROW(agrimot::validate(single, "detection"));
+  single.cov(1, 0) += 1e-3f * largest;
+  CHECK_THROWS_WITH(agrimot::validate(single, "detection 5"),
+                    Contains("detection 5 covariance") && Contains("not symmetric"));
 
   agrimot::Gaussian3d bad_mean = good;
   bad_mean.mean(2) = not_a_number;
