@@ -51,6 +51,7 @@ struct LiftCounts {
   /// Detections returned.
   std::size_t out() const noexcept { return in - rejected - outside_roi; }
 
+  /// Adds another frame's counts.
   LiftCounts& operator+=(const LiftCounts& o) noexcept {
     in += o.in;
     rejected += o.rejected;
@@ -64,6 +65,7 @@ struct LiftCounts {
 struct LiftConfig {
   /// A sphere fit is valid only with radius_min ≤ r ≤ radius_max (paper: ρmin = 1 cm, ρmax = 5 cm).
   double radius_min = 0.01;
+  /// See radius_min.
   double radius_max = 0.05;
   /// Sphere fitting. Its RANSAC radius bounds are separate from radius_min and radius_max: when
   /// changing those, set fit = recommended_fit(new_min, new_max) too.
@@ -72,6 +74,7 @@ struct LiftConfig {
   /// them (0: every point). A tomato close to the camera covers ten thousand pixels; a thousand
   /// points fix its centre to well within the sensor noise at a tenth of the fitting time.
   std::size_t max_fit_points = 1000;
+  /// How each detection gets its measurement covariance.
   CovarianceModel covariance = CovarianceModel::sensor;
   /// Camera-frame covariance (m²) of every detection under CovarianceModel::fixed.
   Eigen::Matrix3d fixed_covariance = 0.01 * Eigen::Matrix3d::Identity();
@@ -136,6 +139,7 @@ struct LiftResult {
   std::vector<std::size_t> input_index;
   /// One entry per input detection.
   std::vector<LiftStatus> status;
+  /// The frame's counts (Table 2).
   LiftCounts counts;
 };
 

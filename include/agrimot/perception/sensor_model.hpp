@@ -42,6 +42,7 @@ Eigen::Matrix<typename Derived::Scalar, 3, 3> ray_covariance(
 struct DepthNoiseModel {
   /// Linear fit through Intel's L515 depth accuracy figures, ~5 mm at 1 m and ~14 mm at 9 m.
   double range_sigma_offset = 0.003875;
+  /// Growth of σ_range with the range (metres per metre).
   double range_sigma_slope = 0.001125;
   /// 2 mrad: about 1.5 pixels of a 960-pixel, 70° image (mask edge and registration error).
   double lateral_sigma_slope = 0.002;
@@ -51,9 +52,11 @@ struct DepthNoiseModel {
   /// The L515 model (the defaults).
   static DepthNoiseModel l515() { return DepthNoiseModel{}; }
 
+  /// σ_range at range d (metres).
   double range_sigma(double range) const noexcept {
     return range_sigma_offset + range_sigma_slope * range;
   }
+  /// σ_lateral at range d (metres).
   double lateral_sigma(double range) const noexcept { return lateral_sigma_slope * range; }
 
   /// Covariance (camera frame, m²) of a position measured at `p_cam` (a double 3-vector, or an

@@ -45,6 +45,7 @@ enum class SphereResidual : std::uint8_t {
 
 /// Settings of fit_sphere. Lengths are in the points' unit (metres in agrimot).
 struct SphereFitOptions {
+  /// The residuals the geometric refinement minimizes.
   SphereResidual residual = SphereResidual::surface;
   /// Levenberg–Marquardt iterations at most (0: the algebraic fit alone).
   int max_iterations = 50;
@@ -61,9 +62,11 @@ struct SphereFitOptions {
   /// Minimal samples (4 points each) RANSAC draws at most; it stops earlier once, at the best
   /// inlier ratio w so far, 1 − (1 − w⁴)^samples reaches ransac_confidence.
   int ransac_max_samples = 1000;
+  /// Probability, in (0, 1), with which RANSAC should have drawn one sample of inliers only.
   double ransac_confidence = 0.999;
   /// RANSAC skips candidate spheres whose radius lies outside [min_radius, max_radius].
   double min_radius = 0;
+  /// Upper bound of the candidates' radii (see min_radius).
   double max_radius = std::numeric_limits<double>::infinity();
   /// Seed of RANSAC's generator (std::mt19937_64, mapped to indices without library-specific
   /// distributions): equal seeds and inputs give equal results on every platform.
