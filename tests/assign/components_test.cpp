@@ -158,3 +158,24 @@ TEST_CASE("JvSolver answers the same with and without the gated hint", "[assign]
     CHECK(a == b);
   }
 }
+
+TEST_CASE("JvSolver's one-row scan answers as its general path", "[assign][components]") {
+  // Integer costs in [0, 3) make ties common, +inf entries make some rows have no allowed column;
+  // 1 x 1 matrices take the column reduction in the general path.
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> size(1, 12);
+  agrimot::detail::JvSolver solver;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int cols = trial % 5 == 0 ? 1 : size(rng);
+    const double density = 0.2 + 0.8 * (trial % 4) / 3.0;
+    const Eigen::MatrixXd c = sparse_matrix(rng, 1, cols, density, 3);
+    const Eigen::Matrix<double, 1, Eigen::Dynamic> m = c;
+    int general = -2;
+    int scan = -2;
+    const bool complete_general = solver.solve(m.data(), 1, cols, &general, trial % 2 == 0);
+    const bool complete_scan = agrimot::detail::JvSolver::solve_one_row(m.data(), cols, &scan);
+    CAPTURE(trial, cols, density);
+    CHECK(complete_general == complete_scan);
+    CHECK(general == scan);
+  }
+}

@@ -34,7 +34,6 @@ class JvSolver {
   /// whether every row was assigned, i.e. whether the answer is the minimum-cost one. `gated`
   /// tells that many entries are +inf, a matter of speed only: the answer is the same.
   bool solve(const double* cost, int rows, int cols, int* row_to_col, bool gated = false) {
-    if (rows == 1) return solve_one_row(cost, cols, row_to_col);
     c_ = cost;
     nr_ = rows;
     nc_ = cols;
@@ -65,20 +64,12 @@ class JvSolver {
     return complete;
   }
 
- private:
-  static constexpr double inf = std::numeric_limits<double>::infinity();
-
-  /// The unscanned column nearest to the search tree, preferring a free one among equals.
-  struct Nearest {
-    double dist;
-    int col;
-  };
-
-  /// solve() for one row: its first cheapest allowed column. That is what the general path gives:
-  /// with v = 0 the row reduction takes the first column of least reduced cost, which is the
-  /// cost itself, and nothing evicts it (a 1 x 1 matrix, reduced by columns, ends the same). Here
-  /// without the setup of the duals, which would cost more than the scan; components of one
-  /// track, the common case of a gated frame, pose such problems.
+  /// What solve() gives for a matrix of one row, without its setup of the duals, which costs more
+  /// than the scan: the row's first cheapest allowed column. With v = 0 the row reduction takes
+  /// the first column of least reduced cost, which is the cost itself, and nothing evicts it (a
+  /// 1 x 1 matrix, reduced by columns, ends the same). Components of one track, the common case
+  /// of a gated frame, pose such problems. A separate entry point, so that solve() itself is
+  /// compiled as before (with the test inside it, the dense solves took 3 % more instructions).
   static bool solve_one_row(const double* cost, int cols, int* row_to_col) {
     double least = inf;
     int best = -1;
@@ -91,6 +82,15 @@ class JvSolver {
     row_to_col[0] = best;
     return best >= 0;
   }
+
+ private:
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+
+  /// The unscanned column nearest to the search tree, preferring a free one among equals.
+  struct Nearest {
+    double dist;
+    int col;
+  };
 
   const double* row_ptr(int i) const {
     return c_ + static_cast<std::size_t>(i) * static_cast<std::size_t>(nc_);

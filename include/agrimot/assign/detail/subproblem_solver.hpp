@@ -89,7 +89,9 @@ class SubproblemSolver {
     if (match_.size() < static_cast<std::size_t>(nr)) {
       resize_with_headroom(match_, static_cast<std::size_t>(nr));
     }
-    if (!jv_.solve(m, nr, nc, match_.data(), gated)) solve_parts(m, nr, nc);
+    const bool complete = nr == 1 ? JvSolver::solve_one_row(m, nc, match_.data())
+                                  : jv_.solve(m, nr, nc, match_.data(), gated);
+    if (!complete) solve_parts(m, nr, nc);
     for (int p = 0; p < nr; ++p) {
       const int q = at(match_, p);
       if (q < 0 || (!transposed && q >= cols.size())) continue;  // unassigned, or its own column
