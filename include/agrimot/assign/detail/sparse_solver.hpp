@@ -34,7 +34,9 @@ class SparseSolver {
   /// Starts a problem of `rows` x `cols` with no pairs, and room for `max_pairs` of them.
   void reset(int rows, int cols, bool own_columns, std::size_t max_pairs) {
     own_columns_ = own_columns;
-    if (entries_.size() < max_pairs) resize_with_headroom(entries_, max_pairs);
+    // Grown as std::vector grows, never shrunk: a one-time solve gets the exact size, a reused
+    // solver amortised growth.
+    if (entries_.size() < max_pairs) entries_.resize(max_pairs);
     pairs_ = 0;
     components_.reset(rows, cols);
     solver_.reset(rows, cols);
@@ -54,25 +56,26 @@ class SparseSolver {
     if (pairs_ == 0) return;
     components_.group();
     const int count = components_.count();
-    // Component k owns the entries [first_[k], first_[k + 1]) of `owned`: with one component,
-    // all of them as listed; else sorted by component (counting sort).
-    const Entry* owned = entries_.data();
+    // Component k owns the entries owned(s) for s in [first_[k], first_[k + 1]): with one
+    // component, all of them as listed; else listed by component (counting sort of indices).
     if (count == 1) {
       assign_with_headroom(first_, 2, 0);
       first_[1] = static_cast<int>(pairs_);
     } else {
       sort_by_label(
-          static_cast<int>(pairs_), count, [&](int t) { return at(entries_, t); },
+          static_cast<int>(pairs_), count, [](int t) { return t; },
           [&](int t) { return components_.component_of_row(at(entries_, t).row); }, first_, fill_,
           by_component_);
-      owned = by_component_.data();
     }
+    const auto owned = [&](int s) -> const Entry& {
+      return at(entries_, count == 1 ? s : at(by_component_, s));
+    };
     for (int k = 0; k < count; ++k) {
       solver_.solve(
           components_.rows(k), components_.cols(k), own_columns_, [&](const SubMatrix& sub) {
             constexpr double inf = std::numeric_limits<double>::infinity();
             for (int s = at(first_, k); s < at(first_, k + 1); ++s) {
-              const Entry& e = owned[s];
+              const Entry& e = owned(s);
               double& cell = sub(components_.local_row(e.row), components_.local_col(e.col));
               if (cell < inf) throw_listed_twice(e);
               cell = e.cost;
@@ -104,8 +107,8 @@ class SparseSolver {
 
   bool own_columns_ = false;
   std::size_t pairs_ = 0;  ///< pairs listed, at the front of entries_
-  std::vector<Entry> entries_, by_component_;
-  std::vector<int> first_, fill_;
+  std::vector<Entry> entries_;
+  std::vector<int> by_component_, first_, fill_;
   BipartiteComponents components_;
   SubproblemSolver solver_;
 };
