@@ -23,11 +23,11 @@ namespace agrimot_experiment {
 namespace fs = std::filesystem;
 
 /// Radius (metres) of a sphere drawn for a track none of whose detections had a sphere fit.
-constexpr double kDefaultTrackRadius = 0.03;
+constexpr double default_track_radius = 0.03;
 
 /// The configurations whose world models are drawn (PLY, Figure 8): confidence 0.7, n_init 1.
-constexpr double kDrawnConfidence = 0.7;
-constexpr int kDrawnNInit = 1;
+constexpr double drawn_confidence = 0.7;
+constexpr int drawn_n_init = 1;
 
 inline void write_text(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
@@ -69,12 +69,12 @@ inline void write_run(const fs::path& out, const agrimot::ExperimentConfig& conf
 }
 
 inline bool drawn(const agrimot::RunResult& run) {
-  return run.run.confidence == kDrawnConfidence && run.run.n_init == kDrawnNInit;
+  return run.run.confidence == drawn_confidence && run.run.n_init == drawn_n_init;
 }
 
 inline double track_radius(const agrimot::RunResult& run, std::size_t position) {
   const double r = run.mean_radius[position];
-  return r > 0 ? r : kDefaultTrackRadius;
+  return r > 0 ? r : default_track_radius;
 }
 
 /// The confirmed tracks as spheres (blue: matched to a fruit, red: false positive) over the grey
@@ -126,7 +126,7 @@ inline nlohmann::json figure8_json(const agrimot::ExperimentConfig& config,
                         {"x", fruit.center.x()},
                         {"y", fruit.center.y()},
                         {"z", fruit.center.z()},
-                        {"radius", fruit.radius > 0 ? fruit.radius : kDefaultTrackRadius}});
+                        {"radius", fruit.radius > 0 ? fruit.radius : default_track_radius}});
     }
     runs.push_back({{"preset", config.presets[run.run.preset].name},
                     {"confidence", run.run.confidence},

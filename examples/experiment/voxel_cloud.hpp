@@ -47,9 +47,9 @@ class VoxelCloud {
   void add(const Eigen::Vector3d& p) {
     if (!region_.contains(p)) return;
     const Eigen::Vector3d cell = (p / voxel_size_).array().floor();
-    if ((cell.array().abs() >= double(kHalfRange)).any()) return;
+    if ((cell.array().abs() >= double(half_range)).any()) return;
     const auto code = [](double c) {
-      return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + kHalfRange);
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + half_range);
     };
     const std::uint64_t key = (code(cell.x()) << 42) | (code(cell.y()) << 21) | code(cell.z());
     Sum& s = voxels_[key];
@@ -76,8 +76,8 @@ class VoxelCloud {
   }
 
  private:
-  /// Voxel indices lie in (-kHalfRange, kHalfRange): 21 bits per axis, ±5 km at 5 mm.
-  static constexpr std::int64_t kHalfRange = std::int64_t(1) << 20;
+  /// Voxel indices lie in (-half_range, half_range): 21 bits per axis, ±5 km at 5 mm.
+  static constexpr std::int64_t half_range = std::int64_t(1) << 20;
 
   struct Sum {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();

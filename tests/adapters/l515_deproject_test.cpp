@@ -135,8 +135,8 @@ TEST_CASE("Intrinsics come from any rs2_intrinsics-shaped struct", "[l515]") {
   const MockRs2Intrinsics rs{960,    540,    481.5f,     272.25f,
                              680.5f, 681.0f, kMockBrown, {0.125f, -0.25f, 0, 0.0625f, 0}};
   const Intrinsics in = agrimot::l515::from_rs2_intrinsics(rs);
-  CHECK(in.width == agrimot::l515::kColorAlignedWidth);
-  CHECK(in.height == agrimot::l515::kColorAlignedHeight);
+  CHECK(in.width == agrimot::l515::color_aligned_width);
+  CHECK(in.height == agrimot::l515::color_aligned_height);
   CHECK(in.ppx == 481.5);
   CHECK(in.fy == 681.0);
   CHECK(in.model == DistortionModel::brown_conrady);

@@ -46,7 +46,7 @@ TEST_CASE("intrinsics JSON as SDK scripts write it", "[l515][json]") {
   CHECK(in.fy == 680.75);
   CHECK(in.model == DistortionModel::brown_conrady);
   CHECK(in.coeffs[4] == 0.05);
-  CHECK(in.depth_scale == agrimot::l515::kDepthScale);
+  CHECK(in.depth_scale == agrimot::l515::default_depth_scale);
 }
 
 TEST_CASE("the model is read by SDK name, pyrealsense2 name or rs2_distortion number",

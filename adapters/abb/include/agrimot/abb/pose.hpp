@@ -15,10 +15,10 @@ namespace agrimot::abb {
 
 /// A quaternion whose norm is off 1 by more than this is a wrong value, not rounding; one within
 /// it is normalised.
-inline constexpr double kQuaternionNormTolerance = 1e-3;
+inline constexpr double quaternion_norm_tolerance = 1e-3;
 
 /// Metres per millimetre.
-inline constexpr double kMetrePerMillimetre = 0.001;
+inline constexpr double metre_per_millimetre = 0.001;
 
 namespace detail {
 
@@ -28,9 +28,9 @@ inline std::string quaternion_problem(double w, double x, double y, double z) {
     return "the quaternion is not finite";
   }
   const double norm = std::sqrt(w * w + x * x + y * y + z * z);
-  if (std::abs(norm - 1) > kQuaternionNormTolerance) {
+  if (std::abs(norm - 1) > quaternion_norm_tolerance) {
     return "the quaternion's norm is " + std::to_string(norm) + ", not 1 (tolerance " +
-           std::to_string(kQuaternionNormTolerance) + ")";
+           std::to_string(quaternion_norm_tolerance) + ")";
   }
   return "";
 }
@@ -38,7 +38,7 @@ inline std::string quaternion_problem(double w, double x, double y, double z) {
 }  // namespace detail
 
 /// The pose at `translation_m` (metres) with orientation (w, x, y, z), normalised. Throws
-/// InvalidArgument when a value is not finite or |‖q‖ − 1| > kQuaternionNormTolerance.
+/// InvalidArgument when a value is not finite or |‖q‖ − 1| > quaternion_norm_tolerance.
 inline Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& translation_m, double w,
                                               double x, double y, double z) {
   if (!translation_m.allFinite()) throw InvalidArgument("pose: the translation is not finite");
@@ -53,7 +53,7 @@ inline Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& translation
 /// The pose an ABB controller reports as [x, y, z] in mm and [q1, q2, q3, q4] (q1 the scalar).
 inline Eigen::Isometry3d pose_from_abb(const Eigen::Vector3d& position_mm,
                                        const Eigen::Vector4d& q1234) {
-  return pose_from_quaternion(position_mm * kMetrePerMillimetre, q1234[0], q1234[1], q1234[2],
+  return pose_from_quaternion(position_mm * metre_per_millimetre, q1234[0], q1234[1], q1234[2],
                               q1234[3]);
 }
 

@@ -66,12 +66,12 @@ inline bool parse_double(std::string_view text, double& value) {
 }  // namespace detail
 
 /// The column names, in the order a header-less line holds them.
-inline constexpr std::array<const char*, 8> kPoseLogColumns = {"stamp", "x",  "y",  "z",
-                                                               "q1",    "q2", "q3", "q4"};
+inline constexpr std::array<const char*, 8> pose_log_columns = {"stamp", "x",  "y",  "z",
+                                                                "q1",    "q2", "q3", "q4"};
 
 /// Reads a pose log from `in`; `name` appears in errors. Throws ParseError naming the line and
 /// the column: a missing column in the header, a field that is not a finite number, a row short
-/// of fields, a quaternion whose norm is off 1 by more than kQuaternionNormTolerance.
+/// of fields, a quaternion whose norm is off 1 by more than quaternion_norm_tolerance.
 inline std::vector<StampedPose> read_pose_log(std::istream& in, const std::string& name) {
   std::array<std::size_t, 8> column{0, 1, 2, 3, 4, 5, 6, 7};
   std::size_t fields_per_row = column.size();  // exact without a header, at least with one
@@ -93,10 +93,10 @@ inline std::vector<StampedPose> read_pose_log(std::istream& in, const std::strin
         for (std::size_t f = 0; f < fields.size(); ++f) {
           std::string key(fields[f]);
           for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-          if (key == kPoseLogColumns[c]) found = f;
+          if (key == pose_log_columns[c]) found = f;
         }
         if (found == fields.size()) {
-          fail(std::string("the header has no column '") + kPoseLogColumns[c] + "'");
+          fail(std::string("the header has no column '") + pose_log_columns[c] + "'");
         }
         column[c] = found;
         fields_per_row = std::max(fields_per_row, found + 1);
@@ -113,7 +113,7 @@ inline std::vector<StampedPose> read_pose_log(std::istream& in, const std::strin
     double v[8];
     for (std::size_t c = 0; c < column.size(); ++c) {
       if (!detail::parse_double(fields[column[c]], v[c])) {
-        fail(std::string("column '") + kPoseLogColumns[c] + "': '" +
+        fail(std::string("column '") + pose_log_columns[c] + "': '" +
              std::string(fields[column[c]]) + "' is not a finite number");
       }
     }

@@ -77,9 +77,9 @@ class RapidParser {
   }
 
   RapidNode parse_node(int depth = 0) {
-    constexpr int kMaxDepth = 4;  // a robtarget nests two deep
+    constexpr int max_depth = 4;  // a robtarget nests two deep
     skip_blanks();
-    if (depth > kMaxDepth) fail_at(at_ + 1, "lists nested too deep");
+    if (depth > max_depth) fail_at(at_ + 1, "lists nested too deep");
     RapidNode node;
     node.offset = at_ + 1;
     if (at_ == text_.size()) fail_at(at_ + 1, "the text ends inside a list");
@@ -142,7 +142,7 @@ inline std::vector<double> rapid_numbers(const RapidParser& p, const RapidNode& 
 
 /// Parses robtarget (or plain pose) text; `source` and `line` locate it in errors. Throws
 /// ParseError naming the field (trans, rot, robconf, extax) that is malformed, and for a
-/// quaternion whose norm is off 1 by more than kQuaternionNormTolerance.
+/// quaternion whose norm is off 1 by more than quaternion_norm_tolerance.
 inline RobTarget parse_robtarget_data(std::string_view text, const std::string& source = "",
                                       std::size_t line = 0) {
   detail::RapidParser parser(text, source, line);

@@ -30,7 +30,7 @@
 namespace agrimot::io {
 
 /// The name of the file that makes a folder a sequence folder.
-inline constexpr const char* kSequenceFile = "sequence.json";
+inline constexpr const char* sequence_file_name = "sequence.json";
 
 /// Whether write_sequence_folder writes ground truth.
 enum class GroundTruth {
@@ -78,8 +78,8 @@ class SequenceFolder : public SequenceSource {
   explicit SequenceFolder(const std::string& dir)
       : dir_(dir),
         description_(parse_sequence_description(
-            detail::read_text_file(detail::join_path(dir, kSequenceFile)),
-            detail::join_path(dir, kSequenceFile))) {}
+            detail::read_text_file(detail::join_path(dir, sequence_file_name)),
+            detail::join_path(dir, sequence_file_name))) {}
 
   const Sequence& sequence() const override { return description_.sequence; }
 
@@ -174,7 +174,7 @@ class SequenceFolder : public SequenceSource {
 inline void write_sequence_folder(const std::string& dir, const SequenceSource& source,
                                   GroundTruth ground_truth = GroundTruth::write) {
   const Sequence& sequence = source.sequence();
-  const std::string sequence_file = detail::join_path(dir, kSequenceFile);
+  const std::string sequence_file = detail::join_path(dir, sequence_file_name);
   const bool labelled = ground_truth == GroundTruth::write;
   std::string sequence_text;
   detail::write_checked(sequence_file,
@@ -224,10 +224,10 @@ inline std::vector<std::string> list_sequence_folders(const std::string& root) {
   std::vector<std::string> out;
   try {
     if (!fs::is_directory(root)) throw Error(root + ": not a folder");
-    if (detail::is_file(detail::join_path(root, kSequenceFile))) return {root};
+    if (detail::is_file(detail::join_path(root, sequence_file_name))) return {root};
     for (const fs::directory_entry& entry : fs::directory_iterator(root)) {
       std::error_code ec;
-      if (entry.is_directory(ec) && detail::is_file((entry.path() / kSequenceFile).string())) {
+      if (entry.is_directory(ec) && detail::is_file((entry.path() / sequence_file_name).string())) {
         out.push_back(entry.path().string());
       }
     }
@@ -235,7 +235,7 @@ inline std::vector<std::string> list_sequence_folders(const std::string& root) {
     throw Error(root + ": cannot list the folder: " + e.what());
   }
   if (out.empty()) {
-    throw Error(root + ": no sequence folder (a folder holding " + std::string(kSequenceFile) +
+    throw Error(root + ": no sequence folder (a folder holding " + std::string(sequence_file_name) +
                 ") in it");
   }
   std::sort(out.begin(), out.end());

@@ -202,8 +202,8 @@ void write_pcd(std::ostream& out, const PointCloudView<Scalar>& cloud, PcdColor 
   } else {
     const auto planar = encode_binary(cloud, packed, true);
     const auto lzf = lzf_compress(planar.data(), planar.size());
-    constexpr std::size_t kMax = std::numeric_limits<std::uint32_t>::max();
-    if (planar.size() > kMax || lzf.size() > kMax) {
+    constexpr std::size_t uint32_max = std::numeric_limits<std::uint32_t>::max();
+    if (planar.size() > uint32_max || lzf.size() > uint32_max) {
       throw InvalidArgument("write_pcd: binary_compressed holds at most 4 GiB of point data");
     }
     write_u32_sizes(out, lzf.size(), planar.size());

@@ -146,7 +146,7 @@ inline ParsedPcdHeader parse_pcd_header(std::istream& in, const std::string& nam
       }
       return values[0];
     };
-    constexpr long long kMaxInt = std::numeric_limits<int>::max();
+    constexpr long long max_int = std::numeric_limits<int>::max();
 
     if (key == "VERSION") {
       once(version_line);
@@ -172,13 +172,13 @@ inline ParsedPcdHeader parse_pcd_header(std::istream& in, const std::string& nam
       }
     } else if (key == "COUNT") {
       once(parsed.count_line);
-      for (const auto& v : values) counts.push_back(static_cast<int>(integer(v, 1, kMaxInt)));
+      for (const auto& v : values) counts.push_back(static_cast<int>(integer(v, 1, max_int)));
     } else if (key == "WIDTH") {
       once(width_line);
-      h.width = static_cast<int>(integer(one_value(), 0, kMaxInt));
+      h.width = static_cast<int>(integer(one_value(), 0, max_int));
     } else if (key == "HEIGHT") {
       once(height_line);
-      h.height = static_cast<int>(integer(one_value(), 0, kMaxInt));
+      h.height = static_cast<int>(integer(one_value(), 0, max_int));
     } else if (key == "POINTS") {
       once(points_line);
       points = integer(one_value(), 0, std::numeric_limits<long long>::max());

@@ -40,9 +40,9 @@ struct PlyPoint {
 
 /// Triangles of a sphere's mesh: an icosahedron subdivided twice (each triangle split into four,
 /// the new vertices pushed onto the sphere), 20 · 4² faces on 10 · 4² + 2 vertices.
-inline constexpr int kPlySphereSubdivisions = 2;
-inline constexpr std::size_t kPlySphereFaces = 320;
-inline constexpr std::size_t kPlySphereVertices = 162;
+inline constexpr int ply_sphere_subdivisions = 2;
+inline constexpr std::size_t ply_sphere_faces = 320;
+inline constexpr std::size_t ply_sphere_vertices = 162;
 
 namespace detail {
 
@@ -93,8 +93,8 @@ inline UnitMesh unit_icosphere(int subdivisions) {
 inline void append_vertex(std::vector<std::uint8_t>& out, const Eigen::Vector3f& p,
                           const std::array<std::uint8_t, 3>& rgb) {
   std::uint8_t record[15];
-  for (int i = 0; i < 3; ++i) {
-    store_le(bit_cast_to<std::uint32_t>(p[i]), record + 4 * i);
+  for (std::size_t i = 0; i < 3; ++i) {
+    store_le(bit_cast_to<std::uint32_t>(p[static_cast<Eigen::Index>(i)]), record + 4 * i);
   }
   record[12] = rgb[0];
   record[13] = rgb[1];
@@ -106,14 +106,14 @@ inline void append_vertex(std::vector<std::uint8_t>& out, const Eigen::Vector3f&
 inline void append_face(std::vector<std::uint8_t>& out, const std::array<std::uint32_t, 3>& v) {
   std::uint8_t record[13];
   record[0] = 3;
-  for (int i = 0; i < 3; ++i) store_le(v[static_cast<std::size_t>(i)], record + 1 + 4 * i);
+  for (std::size_t i = 0; i < 3; ++i) store_le(v[i], record + 1 + 4 * i);
   out.insert(out.end(), record, record + sizeof(record));
 }
 
 }  // namespace detail
 
 /// Writes `points` and `spheres` to the PLY file at `path` (see the file comment for the layout:
-/// the points are vertices 0 .. points.size() − 1, sphere i's mesh the kPlySphereVertices after
+/// the points are vertices 0 .. points.size() − 1, sphere i's mesh the ply_sphere_vertices after
 /// them). Throws InvalidArgument for a point or centre that is not finite or a radius that is not
 /// finite and > 0, Error naming the path when the file cannot be written.
 inline void write_ply(const std::string& path, const std::vector<PlyPoint>& points,
@@ -130,12 +130,12 @@ inline void write_ply(const std::string& path, const std::vector<PlyPoint>& poin
                             " needs a finite centre and a finite radius > 0");
     }
   }
-  const std::size_t vertices = points.size() + kPlySphereVertices * spheres.size();
+  const std::size_t vertices = points.size() + ply_sphere_vertices * spheres.size();
   if (vertices > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
     throw InvalidArgument("write_ply: " + std::to_string(vertices) +
                           " vertices exceed the int32 face indices");
   }
-  const detail::UnitMesh unit = detail::unit_icosphere(kPlySphereSubdivisions);
+  const detail::UnitMesh unit = detail::unit_icosphere(ply_sphere_subdivisions);
   const std::size_t faces = unit.faces.size() * spheres.size();
 
   std::vector<std::uint8_t> body;

@@ -27,7 +27,7 @@ namespace agrimot::io {
 
 /// How far the rotation part of T_rob_cam may be from orthonormal: max |Rᵀ R − I| (a rotation
 /// printed with 7 significant digits, as some logs do, stays well inside).
-inline constexpr double kRotationTolerance = 1e-6;
+inline constexpr double rotation_tolerance = 1e-6;
 
 /// Where one frame's files lie, relative to the sequence folder.
 struct FrameFiles {
@@ -61,7 +61,7 @@ struct SequenceDescription {
 namespace detail {
 
 /// Throws InvalidArgument("<path>: ...") unless T is finite, its last row is exactly 0 0 0 1 and
-/// its linear part a rotation (orthonormal within kRotationTolerance, determinant +1).
+/// its linear part a rotation (orthonormal within rotation_tolerance, determinant +1).
 inline void check_rigid(const Eigen::Matrix4d& T, const std::string& path) {
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) {
@@ -74,9 +74,9 @@ inline void check_rigid(const Eigen::Matrix4d& T, const std::string& path) {
   require(T.row(3) == Eigen::RowVector4d(0, 0, 0, 1), path, "last row must be 0 0 0 1");
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  require(error <= kRotationTolerance, path,
+  require(error <= rotation_tolerance, path,
           "the rotation part is not orthonormal: max |R^T R - I| = " + format_number(error) +
-              " exceeds " + format_number(kRotationTolerance));
+              " exceeds " + format_number(rotation_tolerance));
   require(R.determinant() > 0, path, "the rotation part is a reflection (determinant -1)");
 }
 
@@ -132,8 +132,9 @@ inline void frame_from_json(const nlohmann::json& j, const std::string& path, Se
   if (const auto* v = optional_field(j, "detections")) {
     files.detections = relative_file(*v, member_path(path, "detections"));
   }
-  if (const auto* v = optional_field(j, "gt"))
+  if (const auto* v = optional_field(j, "gt")) {
     files.gt = relative_file(*v, member_path(path, "gt"));
+  }
 }
 
 }  // namespace detail
@@ -141,7 +142,7 @@ inline void frame_from_json(const nlohmann::json& j, const std::string& path, Se
 /// Throws InvalidArgument("<JSON path>: <problem>") unless `sequence` is what sequence.json may
 /// hold: a non-empty name; a valid camera; frame indices >= 1 and strictly increasing; finite,
 /// non-decreasing stamps; height steps >= 1 and non-decreasing; every T_rob_cam rigid (see
-/// kRotationTolerance) with last row 0 0 0 1.
+/// rotation_tolerance) with last row 0 0 0 1.
 inline void validate_sequence(const Sequence& sequence) {
   detail::require(!sequence.name.empty(), "name", "must not be empty");
   try {

@@ -20,7 +20,7 @@ namespace agrimot::l515 {
 namespace detail {
 
 /// Iterations of the SDK's fixed-point undistortion (librealsense's empirically chosen 10).
-inline constexpr int kUndistortIterations = 10;
+inline constexpr int undistort_iterations = 10;
 
 /// The ray (x, y, 1) through pixel (u, v): the point at depth 1. Unchecked.
 inline Eigen::Vector2d pixel_ray(const Intrinsics& in, double u, double v) noexcept {
@@ -35,7 +35,7 @@ inline Eigen::Vector2d pixel_ray(const Intrinsics& in, double u, double v) noexc
   // where brown_conrady takes the tangential term at (x, y) and inverse_brown_conrady at the
   // radially scaled (x, y) · radial, both with r² = x² + y², as the SDK's projection applies them.
   const bool inverse = in.model == DistortionModel::inverse_brown_conrady;
-  for (int i = 0; i < kUndistortIterations; ++i) {
+  for (int i = 0; i < undistort_iterations; ++i) {
     const double r2 = x * x + y * y;
     const double radial = 1 + ((k[4] * r2 + k[1]) * r2 + k[0]) * r2;
     const double tx = inverse ? x * radial : x;

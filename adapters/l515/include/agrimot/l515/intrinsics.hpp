@@ -14,12 +14,12 @@
 namespace agrimot::l515 {
 
 /// Width of the paper's colour stream; aligned depth and the organized cloud share it.
-inline constexpr int kColorAlignedWidth = 960;
+inline constexpr int color_aligned_width = 960;
 /// Height of the paper's colour stream.
-inline constexpr int kColorAlignedHeight = 540;
+inline constexpr int color_aligned_height = 540;
 /// Metres per depth count on the L515 (the SDK's depth scale; fixed at 0.25 mm on the L500
 /// series, where D400 cameras default to 1 mm).
-inline constexpr double kDepthScale = 0.00025;
+inline constexpr double default_depth_scale = 0.00025;
 
 /// The distortion models deprojection supports; the values are the SDK's rs2_distortion numbers.
 enum class DistortionModel : int {
@@ -32,15 +32,15 @@ enum class DistortionModel : int {
 /// values that accompany it. Pixel (0, 0) is the centre of the top-left pixel; x right, y down,
 /// z forward, metres.
 struct Intrinsics {
-  int width = kColorAlignedWidth;
-  int height = kColorAlignedHeight;
+  int width = color_aligned_width;
+  int height = color_aligned_height;
   double fx = 0;   ///< focal length in pixel widths
   double fy = 0;   ///< focal length in pixel heights
   double ppx = 0;  ///< principal point, pixels from the left edge
   double ppy = 0;  ///< principal point, pixels from the top edge
   DistortionModel model = DistortionModel::none;
-  std::array<double, 5> coeffs{};    ///< k1, k2, p1, p2, k3 (the SDK's order)
-  double depth_scale = kDepthScale;  ///< metres per depth count
+  std::array<double, 5> coeffs{};            ///< k1, k2, p1, p2, k3 (the SDK's order)
+  double depth_scale = default_depth_scale;  ///< metres per depth count
 };
 
 /// The SDK's name of a model, as rs2_distortion_to_string writes it ("Brown Conrady", ...).
@@ -98,7 +98,7 @@ inline void validate(const Intrinsics& in) {
 /// Intrinsics from any struct with rs2_intrinsics' members (width, height, ppx, ppy, fx, fy,
 /// model, coeffs[5]) — rs2_intrinsics itself, with no build dependency on librealsense.
 template <class Rs2Intrinsics>
-Intrinsics from_rs2_intrinsics(const Rs2Intrinsics& rs, double depth_scale = kDepthScale) {
+Intrinsics from_rs2_intrinsics(const Rs2Intrinsics& rs, double depth_scale = default_depth_scale) {
   Intrinsics in;
   in.width = rs.width;
   in.height = rs.height;

@@ -9,7 +9,7 @@
 ///                pyrealsense2's "distortion.brown_conrady" — or the rs2_distortion number;
 ///                absent means none, which then needs coeffs absent or all zero;
 ///   coeffs       5 numbers k1 k2 p1 p2 k3;
-///   depth_scale  metres per depth count ("DepthScale" also read); absent keeps kDepthScale.
+///   depth_scale  metres per depth count ("DepthScale" also read); default_depth_scale if absent.
 /// DepthAI's "coefs" (14 coefficients of OpenCV's rational model, which no SDK model matches) are
 /// an error unless ForeignDistortion::ignore says to read the block as a plain pinhole.
 

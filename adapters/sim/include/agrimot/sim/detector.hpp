@@ -102,8 +102,9 @@ struct FrameStratum {
 
 namespace detail {
 
-/// The golden ratio's fractional part: i · kGolden mod 1 spreads any run of i evenly over [0, 1).
-constexpr double kGolden = 0.6180339887498949;
+/// The golden ratio's fractional part: i · golden_fraction mod 1 spreads any run of i evenly over
+/// [0, 1).
+constexpr double golden_fraction = 0.6180339887498949;
 
 /// x mod 1.
 inline double fraction(double x) { return x - std::floor(x); }
@@ -188,17 +189,17 @@ Detection2d false_detection(const RenderedView& view, int row, int col, double s
 }
 
 /// About `expected` false positives in `stratum`'s frame on pixels where `where` holds. With
-/// u = (φ + slot·γ) mod 1 (φ drawn once per step, from `kind`; γ is kGolden), there are ⌊expected +
-/// u⌋ of them and the j-th scores at (expected + u − 1 − j) / expected of the score range. u is
-/// spread evenly over a step's frames, and so, at every threshold, is the number of false positives
-/// scoring above it. Each is centred on such a pixel and covers at least min_pixels such pixels and
-/// no others (up to 50 random tries).
+/// u = (φ + slot·γ) mod 1 (φ drawn once per step, from `kind`; γ is golden_fraction), there are
+/// ⌊expected + u⌋ of them and the j-th scores at (expected + u − 1 − j) / expected of the score
+/// range. u is spread evenly over a step's frames, and so, at every threshold, is the number of
+/// false positives scoring above it. Each is centred on such a pixel and covers at least min_pixels
+/// such pixels and no others (up to 50 random tries).
 template <class Where>
 void add_false_detections(const RenderedView& view, double expected, const FrameStratum& stratum,
                           std::uint64_t kind, const DetectorConfig& c, Random& rng,
                           const Where& where, std::vector<Detection2d>& out) {
   Random step_rng(derive_seed({stratum.step_seed, kind}));
-  const double u = fraction(step_rng.uniform() + stratum.slot * kGolden);
+  const double u = fraction(step_rng.uniform() + stratum.slot * golden_fraction);
   const auto n = static_cast<int>(std::floor(expected + u));
   for (int j = 0; j < n; ++j) {
     const double place = (expected + u - 1 - j) / expected;
@@ -260,7 +261,7 @@ inline std::vector<Detection2d> detect_calibrated(const Scene& scene, const Rend
     const double far = 1 / (1 + std::pow(distance / c.detect_range, c.range_falloff));
     const double p =
         (c.detect_max - c.detect_occlusion * hidden - c.detect_height * level) * small * far;
-    bleed_draw = detail::fraction(bleed_draw + detail::kGolden);
+    bleed_draw = detail::fraction(bleed_draw + detail::golden_fraction);
     const bool bleeds = bleed_draw < at_level(c.bleed_bottom, c.bleed_top);
     const double score =
         std::min(0.999, c.score_max - c.score_occlusion * hidden - c.score_height * level -

@@ -142,6 +142,9 @@ inline void grow_leaf(double z, double azimuth, const PlantPlacement& at, const 
     return Eigen::Vector3d(stem + s * out + (s * rise - droop * s * s) * Eigen::Vector3d::UnitZ());
   };
   std::vector<std::pair<double, double>> spots;  // (position along the rachis, side)
+  // The plant's geometry steps in metres: an integer count would round differently and grow other
+  // plants.
+  // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter)
   for (double s = 0.06; s < length - 0.03; s += 0.045) {
     spots.emplace_back(s, 1.0);
     spots.emplace_back(s, -1.0);
@@ -174,6 +177,9 @@ inline void grow_plant(const PlantConfig& c, const PlantPlacement& at, detail::R
   const Eigen::Vector3d stem_base = detail::horizontal(at.stem);
   scene.stems.push_back(Cylinder{stem_base, Eigen::Vector3d::UnitZ(), c.stem_top, c.stem_radius});
   const std::size_t first = scene.fruits.size();
+  // The plant's geometry steps in metres: an integer count would round differently and grow other
+  // plants.
+  // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter)
   for (double z = rng.uniform(c.first_truss_min, c.first_truss_max); z <= c.last_truss;
        z += rng.uniform(c.truss_spacing_min, c.truss_spacing_max)) {
     const double t =
@@ -183,6 +189,9 @@ inline void grow_plant(const PlantConfig& c, const PlantPlacement& at, detail::R
   }
   const double start = rng.uniform(c.leaf_start_min, c.leaf_start_max);
   double azimuth = rng.uniform(0.0, 6.283185307179586);
+  // The plant's geometry steps in metres: an integer count would round differently and grow other
+  // plants.
+  // NOLINTNEXTLINE(clang-analyzer-security.FloatLoopCounter)
   for (double z = start; z < c.stem_top - 0.05; z += c.leaf_spacing * rng.uniform(0.8, 1.2)) {
     azimuth += 2.399963229728653 + rng.normal(0.0, 0.17);  // golden angle, ~137.5°
     const double full = std::min(std::max((z - start) / (c.leaf_full_height - start), 0.0), 1.0);

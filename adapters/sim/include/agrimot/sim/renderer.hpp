@@ -42,7 +42,7 @@ struct RenderedView {
 namespace detail {
 
 /// Surfaces nearer than this to the camera centre (metres, along z) are not drawn.
-constexpr double kNearPlane = 0.02;
+constexpr double near_plane = 0.02;
 
 /// Pixels [col0, col1) × [row0, row1) of a primitive's projected bounding box.
 struct PixelRect {
@@ -55,7 +55,7 @@ struct PixelRect {
 inline PixelRect pixel_rect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                             const PinholeCamera& camera) {
   const PixelRect all{0, camera.width, 0, camera.height};
-  if (lo.z() <= kNearPlane) return hi.z() <= kNearPlane ? PixelRect{0, 0, 0, 0} : all;
+  if (lo.z() <= near_plane) return hi.z() <= near_plane ? PixelRect{0, 0, 0, 0} : all;
   double u0 = std::numeric_limits<double>::infinity();
   double u1 = -u0;
   double v0 = u0;
@@ -146,7 +146,7 @@ inline void draw_fruit(const Fruit& f, std::int32_t index, const Eigen::Isometry
       const double disc = b * b - a * cc;
       if (disc < 0) continue;
       const double t = (b - std::sqrt(disc)) / a;
-      if (t <= kNearPlane) continue;
+      if (t <= near_plane) continue;
       ++covered;
       write_depth(view, view.index(row, col), t, index);
     }
@@ -205,7 +205,7 @@ inline void draw_leaflet(const Leaflet& l, const Eigen::Isometry3d& to_camera,
       const double denom = D1 * x + D0;
       if (denom == 0) continue;
       const double t = nc / denom;
-      if (t > kNearPlane) write_depth(view, view.index(row, col), t, label_of(Surface::leaf));
+      if (t > near_plane) write_depth(view, view.index(row, col), t, label_of(Surface::leaf));
     }
   }
 }
@@ -237,7 +237,7 @@ inline void draw_cylinder(const Cylinder& s, const Eigen::Isometry3d& to_camera,
       const double disc = b * b - a * qq;
       if (disc < 0) continue;
       const double t = (-b - std::sqrt(disc)) / a;
-      if (t <= kNearPlane) continue;
+      if (t <= near_plane) continue;
       const double axial = t * dw - pw;
       if (axial < 0 || axial > s.length) continue;
       write_depth(view, view.index(row, col), t, label_of(Surface::stem));
@@ -255,7 +255,7 @@ inline void draw_floor(const Eigen::Isometry3d& to_camera, const PixelRays& rays
       const double denom = n.x() * rays.x[static_cast<std::size_t>(col)] + d0;
       if (denom == 0) continue;
       const double t = np / denom;
-      if (t > kNearPlane) write_depth(view, view.index(row, col), t, label_of(Surface::floor));
+      if (t > near_plane) write_depth(view, view.index(row, col), t, label_of(Surface::floor));
     }
   }
 }

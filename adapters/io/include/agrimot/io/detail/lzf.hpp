@@ -78,21 +78,21 @@ inline void lzf_decompress(const std::uint8_t* in, std::size_t in_size, std::uin
 /// Encodes in[0, size) as an LZF stream: greedy matching of 3-byte prefixes through a hash table
 /// of last positions. The ratio is modest; every stream is valid for any LZF decoder.
 inline std::vector<std::uint8_t> lzf_compress(const std::uint8_t* in, std::size_t size) {
-  constexpr std::size_t kMaxLiteral = 32;
-  constexpr std::size_t kMinMatch = 3;
-  constexpr std::size_t kMaxMatch = 7 + 255 + 2;
-  constexpr std::size_t kMaxDistance = std::size_t{1} << 13;
-  constexpr int kHashBits = 14;
-  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  constexpr std::size_t max_literal = 32;
+  constexpr std::size_t min_match = 3;
+  constexpr std::size_t max_match = 7 + 255 + 2;
+  constexpr std::size_t max_distance = std::size_t{1} << 13;
+  constexpr int hash_bits = 14;
+  constexpr std::size_t no_position = std::numeric_limits<std::size_t>::max();
 
   std::vector<std::uint8_t> out;
-  out.reserve(size + size / kMaxLiteral + 1);
-  std::vector<std::size_t> last(std::size_t{1} << kHashBits, kNone);
+  out.reserve(size + size / max_literal + 1);
+  std::vector<std::size_t> last(std::size_t{1} << hash_bits, no_position);
 
   std::size_t literal_begin = 0;
   const auto emit_literals = [&](std::size_t end) {
     while (literal_begin < end) {
-      const std::size_t n = std::min(kMaxLiteral, end - literal_begin);
+      const std::size_t n = std::min(max_literal, end - literal_begin);
       out.push_back(static_cast<std::uint8_t>(n - 1));
       out.insert(out.end(), in + literal_begin, in + literal_begin + n);
       literal_begin += n;
@@ -103,21 +103,21 @@ inline std::vector<std::uint8_t> lzf_compress(const std::uint8_t* in, std::size_
     const std::uint32_t key = static_cast<std::uint32_t>(in[at]) |
                               static_cast<std::uint32_t>(in[at + 1]) << 8 |
                               static_cast<std::uint32_t>(in[at + 2]) << 16;
-    return (key * 2654435761u) >> (32 - kHashBits);
+    return (key * 2654435761u) >> (32 - hash_bits);
   };
 
   std::size_t i = 0;
-  while (i + kMinMatch <= size) {
+  while (i + min_match <= size) {
     const std::size_t slot = slot_of(i);
     const std::size_t candidate = last[slot];
     last[slot] = i;
-    if (candidate == kNone || i - candidate > kMaxDistance ||
-        !std::equal(in + i, in + i + kMinMatch, in + candidate)) {
+    if (candidate == no_position || i - candidate > max_distance ||
+        !std::equal(in + i, in + i + min_match, in + candidate)) {
       ++i;
       continue;
     }
-    const std::size_t limit = std::min(kMaxMatch, size - i);
-    std::size_t length = kMinMatch;
+    const std::size_t limit = std::min(max_match, size - i);
+    std::size_t length = min_match;
     while (length < limit && in[candidate + length] == in[i + length]) ++length;
 
     emit_literals(i);
@@ -132,7 +132,7 @@ inline std::vector<std::uint8_t> lzf_compress(const std::uint8_t* in, std::size_
     }
     out.push_back(static_cast<std::uint8_t>(offset & 0xff));
     // Positions inside the match enter the table too, so later repeats stay within reach.
-    for (std::size_t k = i + 1; k < i + length && k + kMinMatch <= size; ++k) last[slot_of(k)] = k;
+    for (std::size_t k = i + 1; k < i + length && k + min_match <= size; ++k) last[slot_of(k)] = k;
     i += length;
     literal_begin = i;
   }
