@@ -1,6 +1,8 @@
 # Consumer tests: a tiny program built as a project of its own against agrimot in each of the three
 # ways a user consumes it — the installed package, FetchContent, add_subdirectory — plus a
-# find_package that asks for a component that was not installed and must fail clearly.
+# find_package that asks for a component that was not installed and must fail clearly. The
+# installed package and add_subdirectory also check that a component's headers are reached only
+# by linking the component (isolation.cmake). Each project's own tests run with ctest.
 
 set(consume_prefix "${CMAKE_CURRENT_BINARY_DIR}/prefix")
 set(consume_options
@@ -20,8 +22,9 @@ function(agrimot_consumer_test name)
     COMMAND ${CMAKE_CTEST_COMMAND}
       --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/${name}" "${CMAKE_CURRENT_BINARY_DIR}/${name}"
       --build-generator "${CMAKE_GENERATOR}"
+      --build-run-dir "${CMAKE_CURRENT_BINARY_DIR}/${name}"
       --build-options ${consume_options} ${ARGN}
-      --test-command consumer)
+      --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
 endfunction()
 
 agrimot_consumer_test(find_package "-DCMAKE_PREFIX_PATH=${consume_prefix}")
