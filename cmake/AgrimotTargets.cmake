@@ -49,15 +49,23 @@ elseif(MSVC)
     /W4 /permissive- $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:/WX>)
 endif()
 
-# agrimot_optimize_in_debug(<target>): for the project's compute-bound executables (rendering and
-# sphere fits over whole frames), which would take minutes at -O0. Debug builds compile them with
-# AGRIMOT_DEBUG_OPTIMIZE_FLAGS: -O2 and line tables only by default; the sanitizer preset uses -O1,
-# which compiles several times faster under instrumentation.
+# agrimot_optimize_in_debug(<target> [UNINSTRUMENTED]): for the project's compute-bound executables
+# (rendering and sphere fits over whole frames), which would take minutes at -O0. Debug builds
+# compile them with AGRIMOT_DEBUG_OPTIMIZE_FLAGS: -O2 and line tables only by default; the `dev`
+# preset, whose build is instrumented with AddressSanitizer and UndefinedBehaviorSanitizer, uses
+# -O1, which compiles several times faster under instrumentation. UNINSTRUMENTED: compiled at -O2
+# without the sanitizers' instrumentation, for executables whose code paths other tests run
+# instrumented and which would take minutes even at -O1 under it (the full detector calibration,
+# the tools run by their command-line tests).
 set(AGRIMOT_DEBUG_OPTIMIZE_FLAGS "-O2;-g1" CACHE STRING
     "Compile options of the optimised-in-Debug executables (GCC and Clang)")
 function(agrimot_optimize_in_debug target)
+  cmake_parse_arguments(arg "UNINSTRUMENTED" "" "" ${ARGN})
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE
-      "$<$<CONFIG:Debug>:${AGRIMOT_DEBUG_OPTIMIZE_FLAGS}>")
+    set(flags ${AGRIMOT_DEBUG_OPTIMIZE_FLAGS})
+    if(arg_UNINSTRUMENTED)
+      list(APPEND flags -O2 -fno-sanitize=all)
+    endif()
+    target_compile_options(${target} PRIVATE "$<$<CONFIG:Debug>:${flags}>")
   endif()
 endfunction()

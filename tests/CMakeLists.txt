@@ -24,8 +24,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # Catch2 and Eigen dominate compile time: precompiled once, in an otherwise empty target, for the
-# test executables built at -O0 (those optimised in Debug builds precompile their own, since a
-# precompiled header holds the optimisation level).
+# test executables built at -O0. Those optimised in Debug builds (OPTIMIZED) are one unity unit
+# each, for which a precompiled header of their own would only add its own compilation (a
+# precompiled header holds the optimisation level, so they cannot share this one).
 if(AGRIMOT_PRECOMPILE_HEADERS)
   file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp"
        CONTENT "// Holds the tests' precompiled header.\n")
@@ -34,20 +35,23 @@ if(AGRIMOT_PRECOMPILE_HEADERS)
   target_precompile_headers(agrimot_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
 endif()
 
-# agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>] [OPTIMIZED])
+# agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>] [OPTIMIZED [UNINSTRUMENTED]])
 # One Catch2 executable whose test cases ctest discovers one by one. OPTIMIZED: compute-bound
-# tests (whole frames rendered and fitted), see agrimot_optimize_in_debug.
+# tests (whole frames rendered and fitted), see agrimot_optimize_in_debug, which also says what
+# UNINSTRUMENTED means.
 function(agrimot_add_test name)
-  cmake_parse_arguments(arg "OPTIMIZED" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "OPTIMIZED;UNINSTRUMENTED" "" "SOURCES;LIBS" ${ARGN})
+  if(arg_UNINSTRUMENTED AND NOT arg_OPTIMIZED)
+    message(FATAL_ERROR "agrimot_add_test(${name}): UNINSTRUMENTED is a kind of OPTIMIZED")
+  endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE agrimot_catch_main agrimot_test_options ${arg_LIBS})
   # The headers are instantiated once per executable, not once per source file.
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  if(arg_OPTIMIZED)
+  if(arg_UNINSTRUMENTED)
+    agrimot_optimize_in_debug(${name} UNINSTRUMENTED)
+  elseif(arg_OPTIMIZED)
     agrimot_optimize_in_debug(${name})
-    if(AGRIMOT_PRECOMPILE_HEADERS)
-      target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
-    endif()
   elseif(AGRIMOT_PRECOMPILE_HEADERS)
     target_precompile_headers(${name} REUSE_FROM agrimot_test_pch)
   endif()
@@ -72,6 +76,44 @@ endif()
 if(TARGET agrimot_experiment_driver)
   add_subdirectory(experiment)
 endif()
+
+# A user's program that includes every public header, built at strict warnings as errors with GCC
+# (optimised and with NDEBUG, as a release build: the optimiser's warnings, asserts compiled out)
+# and with Clang, in C++17 and C++20, and clang-tidy on the same headers: tests/warnings/.
+option(AGRIMOT_BUILD_WARNINGS_TESTS
+  "Build every public header with GCC and Clang at strict warnings, and run clang-tidy on them" ON)
+set(all_components io sim opencv l515 abb)
+if(AGRIMOT_BUILD_WARNINGS_TESTS AND NOT AGRIMOT_COMPONENTS STREQUAL all_components)
+  message(STATUS "agrimot: warnings tests skipped: they include every component's headers, and "
+                 "not every component is on")
+elseif(AGRIMOT_BUILD_WARNINGS_TESTS)
+  find_program(AGRIMOT_GXX NAMES g++)
+  find_program(AGRIMOT_CLANGXX NAMES clang++ clang++-14)
+  find_program(AGRIMOT_CLANG_TIDY NAMES clang-tidy clang-tidy-14)
+  foreach(tool AGRIMOT_GXX:g++ AGRIMOT_CLANGXX:clang AGRIMOT_CLANG_TIDY:clang-tidy)
+    string(REPLACE ":" ";" tool "${tool}")
+    list(GET tool 0 variable)
+    list(GET tool 1 package)
+    if(NOT ${variable})
+      message(FATAL_ERROR "agrimot: the warnings tests need ${package}; install it: apt-get install "
+                          "${package} (or -DAGRIMOT_BUILD_WARNINGS_TESTS=OFF)")
+    endif()
+  endforeach()
+  # agrimot_warnings_test(<name> <compiler> <-D options...>)
+  function(agrimot_warnings_test name compiler)
+    add_test(NAME warnings.${name}
+      COMMAND ${CMAKE_CTEST_COMMAND}
+        --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/warnings" "${CMAKE_CURRENT_BINARY_DIR}/warnings/${name}"
+        --build-generator "${CMAKE_GENERATOR}"
+        --build-run-dir "${CMAKE_CURRENT_BINARY_DIR}/warnings/${name}"
+        --build-options "-DCMAKE_CXX_COMPILER=${compiler}" "-DAGRIMOT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${ARGN}
+        --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+  endfunction()
+  agrimot_warnings_test(gcc "${AGRIMOT_GXX}" -DCMAKE_BUILD_TYPE=Release)
+  agrimot_warnings_test(clang "${AGRIMOT_CLANGXX}")
+  agrimot_warnings_test(clang_tidy "${AGRIMOT_CLANGXX}" "-DAGRIMOT_CLANG_TIDY=${AGRIMOT_CLANG_TIDY}")
+endif()
+
 option(AGRIMOT_BUILD_CONSUMER_TESTS "Build small projects against the package (install, FetchContent, add_subdirectory)" ON)
 if(AGRIMOT_BUILD_CONSUMER_TESTS)
   add_subdirectory(consume)

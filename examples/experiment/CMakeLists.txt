@@ -18,5 +18,7 @@ add_custom_command(TARGET agrimot-experiment POST_BUILD
           "$<TARGET_FILE_DIR:agrimot-experiment>/plot_results.py"
   VERBATIM)
 # A run is compute-bound (rendering, sphere fits): optimised in Debug builds too, so that a small
-# run, and the tool tests, take seconds rather than minutes.
-agrimot_optimize_in_debug(agrimot-experiment)
+# run, and the tool tests, take seconds rather than minutes. Not instrumented by the sanitizers:
+# the driver's code runs instrumented in agrimot_experiment_tests, and this largest unit of the
+# project compiles in a fraction of the time without.
+agrimot_optimize_in_debug(agrimot-experiment UNINSTRUMENTED)
