@@ -75,8 +75,9 @@ class ProbeColumns {
       }
     }
 #endif
-    for (; i < count; ++i)
+    for (; i < count; ++i) {
       mask |= static_cast<std::uint64_t>(passes(first + i, m, label, reach)) << i;
+    }
     return mask;
   }
 
