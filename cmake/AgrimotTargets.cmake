@@ -40,10 +40,15 @@ endforeach()
 
 # Warning flags for the project's own translation units (tests, examples, benchmarks); never
 # exported, so consumers keep their own flags.
+# Clang's -Wconversion includes -Wsign-conversion, which GCC's leaves out in C++: the project's own
+# code gets the same set from both. (The library's headers are held to -Wsign-conversion too, by
+# tests/warnings/, as users may compile them.)
 add_library(agrimot_warnings INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(agrimot_warnings INTERFACE
-    -Wall -Wextra -Wpedantic -Wconversion -Wshadow $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:-Werror>)
+    -Wall -Wextra -Wpedantic -Wconversion -Wshadow
+    $<$<CXX_COMPILER_ID:Clang>:-Wno-sign-conversion>
+    $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:-Werror>)
 elseif(MSVC)
   target_compile_options(agrimot_warnings INTERFACE
     /W4 /permissive- $<$<BOOL:${AGRIMOT_WARNINGS_AS_ERRORS}>:/WX>)

@@ -109,7 +109,7 @@ if(fragment_sources)
   target_include_directories(agrimot_docs_fragments PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(agrimot_docs_fragments PRIVATE ${fragment_libs} agrimot_warnings)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(agrimot_docs_fragments PRIVATE -g0)
+    target_compile_options(agrimot_docs_fragments PRIVATE -g0 -fno-sanitize=all)
   endif()
 endif()
 

@@ -10,7 +10,8 @@
 # 208 s at `-c -O0 -g0` (the front end is nearly all of either), so what decides is what runs
 # again: ninja recompiles only the units whose headers changed, while a test would compile all 113
 # on every ctest run. Their build takes 213 s of CPU, about 110 s of wall time with both cores, in
-# a clean build. The units are compiled at -O0 without debug information whatever the build type,
+# a clean build. The units are compiled at -O0 without debug information or sanitizer
+# instrumentation whatever the build type,
 # since nothing of theirs is kept; a build that adds nothing here (the sanitizer build) can turn
 # them off.
 option(AGRIMOT_BUILD_HEADER_TESTS "Compile every public header on its own (about 200 s of CPU)" ON)
@@ -33,7 +34,7 @@ function(agrimot_header_check name target include_root)
   target_link_libraries(agrimot_header_check_${name} PRIVATE ${target} agrimot_warnings)
   set_target_properties(agrimot_header_check_${name} PROPERTIES UNITY_BUILD OFF)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(agrimot_header_check_${name} PRIVATE -O0 -g0)
+    target_compile_options(agrimot_header_check_${name} PRIVATE -O0 -g0 -fno-sanitize=all)
   endif()
 endfunction()
 
