@@ -109,6 +109,9 @@ void decode_binary(const std::uint8_t* data, const PcdHeader& h,
                    std::uint32_t* colors) {
   const int axes[3] = {f.x, f.y, f.z};
   const std::size_t n = h.points();
+  // An empty cloud's buffers may be null, and even `null + 0`-style offsets into them are
+  // undefined: nothing to decode.
+  if (n == 0) return;
   for (int a = 0; a < 3; ++a) {
     const auto index = static_cast<std::size_t>(axes[a]);
     const FieldSpan span = spans[index];
