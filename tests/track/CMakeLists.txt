@@ -21,20 +21,9 @@ if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO)
   add_dependencies(agrimot_track_cli_tests agrimot-track)
 endif()
 
-# Replaces the global operator new to count allocations: a project of its own, built with g++
-# (see allocation/CMakeLists.txt).
-find_program(AGRIMOT_GXX g++)
-if(AGRIMOT_GXX)
-  add_test(NAME "agrimot_track_allocation: steps allocate nothing once the world model is steady"
-    COMMAND ${CMAKE_CTEST_COMMAND}
-      --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/allocation"
-                       "${CMAKE_CURRENT_BINARY_DIR}/allocation"
-      --build-generator "${CMAKE_GENERATOR}"
-      --build-options "-DCMAKE_CXX_COMPILER=${AGRIMOT_GXX}" "-DCMAKE_BUILD_TYPE=Release"
-                      "-DAGRIMOT_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
-                      "-DAGRIMOT_CATCH_MAIN=${PROJECT_SOURCE_DIR}/tests/catch_main.cpp"
-      --test-command allocation_count)
-endif()
+# Replaces the global operator new to count allocations: an executable of its own, optimised and
+# without the sanitizers' instrumentation (which would count their own bookkeeping).
+agrimot_add_test(agrimot_track_allocation_tests SOURCES allocation_test.cpp OPTIMIZED UNINSTRUMENTED)
 
 # A motion model that misses a requirement is rejected with one sentence naming it
 # (filter/motion_model.hpp): each program in model_requirements/ must fail to compile, saying so,

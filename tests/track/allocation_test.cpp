@@ -52,26 +52,34 @@ std::vector<std::vector<agrimot::Detection3d>> one_turn(int fruit) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, 0.005);
   std::vector<Eigen::Vector3d> where;
-  for (int i = 0; i < fruit; ++i) {
-    where.emplace_back(0.4 * unit(rng), 0.4 * unit(rng), 1.5 * unit(rng));
-  }
+  // One draw per statement: the order in which a call's arguments are evaluated is unspecified
+  // (g++ and clang++ differ), and the scene must be the same whatever the compiler.
+  const auto draw_point = [&] {
+    const double x = 0.4 * unit(rng);
+    const double y = 0.4 * unit(rng);
+    const double z = 1.5 * unit(rng);
+    return Eigen::Vector3d(x, y, z);
+  };
+  for (int i = 0; i < fruit; ++i) where.push_back(draw_point());
   std::vector<std::vector<agrimot::Detection3d>> frames;
   for (int f = 0; f < 60; ++f) {
     std::vector<agrimot::Detection3d> detections;
     for (int i = 0; i < fruit; ++i) {
       if ((i + f / 20) % 3 != 0 || unit(rng) < 0.1) continue;
-      const Eigen::Vector3d p = where[static_cast<std::size_t>(i)];
-      detections.push_back(agrimot::test::detection_at(p.x() + noise(rng), p.y() + noise(rng),
-                                                       p.z() + noise(rng), 2.5e-5));
+      Eigen::Vector3d p = where[static_cast<std::size_t>(i)];
+      for (int axis = 0; axis < 3; ++axis) p[axis] += noise(rng);
+      detections.push_back(agrimot::test::detection_at(p.x(), p.y(), p.z(), 2.5e-5));
     }
-    detections.push_back(
-        agrimot::test::detection_at(0.4 * unit(rng), 0.4 * unit(rng), 1.5 * unit(rng), 2.5e-5));
+    const Eigen::Vector3d false_positive = draw_point();
+    detections.push_back(agrimot::test::detection_at(false_positive.x(), false_positive.y(),
+                                                     false_positive.z(), 2.5e-5));
     frames.push_back(detections);
   }
   return frames;
 }
 
-/// Allocations during 100 frames after 10 turns.
+/// Allocations during 100 frames after 40 turns (the world model is steady by then under every
+/// configuration tested here).
 long allocations_in_steady_state(const agrimot::TrackerConfig& config, int fruit) {
   const auto turn = one_turn(fruit);
   agrimot::Tracker3d tracker(config);
@@ -81,10 +89,15 @@ long allocations_in_steady_state(const agrimot::TrackerConfig& config, int fruit
     tracker.step(turn[static_cast<std::size_t>(frame) % turn.size()], 0.1 * frame, result);
     ++frame;
   };
-  while (frame < 10 * static_cast<int>(turn.size())) step();
+  while (frame < 40 * static_cast<int>(turn.size())) step();
+  const std::size_t tracks = tracker.tracks().size();
   const long before = allocations.load();
   for (int k = 0; k < 100; ++k) step();
-  return allocations.load() - before;
+  const long allocated = allocations.load() - before;
+  // The claim is about a steady world model: a track born in the measured frames may grow the
+  // per-track storage, as it must.
+  REQUIRE(tracker.tracks().size() == tracks);
+  return allocated;
 }
 
 }  // namespace
