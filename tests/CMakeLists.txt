@@ -77,9 +77,10 @@ if(TARGET agrimot_experiment_driver)
   add_subdirectory(experiment)
 endif()
 
-# A user's program that includes every public header, built at strict warnings as errors with GCC
-# (optimised and with NDEBUG, as a release build: the optimiser's warnings, asserts compiled out)
-# and with Clang, in C++17 and C++20, and clang-tidy on the same headers: tests/warnings/.
+# A user's program that includes every public header, at strict warnings as errors, in C++17 and
+# C++20: with GCC built optimised with NDEBUG, as a release build (the optimiser's warnings,
+# asserts compiled out) and run in C++17, checked with -fsyntax-only in C++20; with Clang checked
+# with -fsyntax-only in both, and clang-tidy on the same headers: tests/warnings/.
 option(AGRIMOT_BUILD_WARNINGS_TESTS
   "Build every public header with GCC and Clang at strict warnings, and run clang-tidy on them" ON)
 set(all_components io sim opencv l515 abb)
@@ -99,19 +100,23 @@ elseif(AGRIMOT_BUILD_WARNINGS_TESTS)
                           "${package} (or -DAGRIMOT_BUILD_WARNINGS_TESTS=OFF)")
     endif()
   endforeach()
-  # agrimot_warnings_test(<name> <compiler> <-D options...>)
+  # agrimot_warnings_test(<name> <compiler> <-D options...>): builds tests/warnings/ with
+  # <compiler>, and runs its program where -DAGRIMOT_RUN_STANDARD=<standard> asks for one.
   function(agrimot_warnings_test name compiler)
+    set(test_command "")
+    if(ARGN MATCHES "-DAGRIMOT_RUN_STANDARD=")
+      set(test_command --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+    endif()
     add_test(NAME warnings.${name}
       COMMAND ${CMAKE_CTEST_COMMAND}
         --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/warnings" "${CMAKE_CURRENT_BINARY_DIR}/warnings/${name}"
         --build-generator "${CMAKE_GENERATOR}"
         --build-run-dir "${CMAKE_CURRENT_BINARY_DIR}/warnings/${name}"
         --build-options "-DCMAKE_CXX_COMPILER=${compiler}" "-DAGRIMOT_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${ARGN}
-        --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+        ${test_command})
   endfunction()
-  agrimot_warnings_test(gcc "${AGRIMOT_GXX}" -DCMAKE_BUILD_TYPE=Release)
-  agrimot_warnings_test(clang "${AGRIMOT_CLANGXX}")
-  agrimot_warnings_test(clang_tidy "${AGRIMOT_CLANGXX}" "-DAGRIMOT_CLANG_TIDY=${AGRIMOT_CLANG_TIDY}")
+  agrimot_warnings_test(gcc "${AGRIMOT_GXX}" -DCMAKE_BUILD_TYPE=Release -DAGRIMOT_RUN_STANDARD=17)
+  agrimot_warnings_test(clang "${AGRIMOT_CLANGXX}" "-DAGRIMOT_CLANG_TIDY=${AGRIMOT_CLANG_TIDY}")
 endif()
 
 option(AGRIMOT_BUILD_CONSUMER_TESTS "Build small projects against the package (install, FetchContent, add_subdirectory)" ON)

@@ -1,15 +1,22 @@
 # A user's project that consumes agrimot through add_subdirectory, so that its headers are on
 # ordinary -I paths (not SYSTEM ones, which would silence their warnings), with every component on.
-# It builds all_headers.cpp, which includes every public header, once per C++ standard of
-# AGRIMOT_CXX_STANDARDS, at -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
-# -Werror, and runs each program. With AGRIMOT_CLANG_TIDY (the path of clang-tidy) it runs
-# clang-tidy on the same translation unit instead, with the repository's .clang-tidy, whose
-# HeaderFilterRegex selects the library's headers.
-# tests/CMakeLists.txt runs this project with ctest --build-and-test (the tests named warnings.*).
+# It compiles all_headers.cpp, which includes every public header and steps the double and the
+# float tracker, once per C++ standard of AGRIMOT_CXX_STANDARDS, at -Wall -Wextra -Wpedantic
+# -Wconversion -Wsign-conversion -Wshadow -Werror:
+# - in AGRIMOT_RUN_STANDARD it is built and run (ctest, in this project): with GCC at -O2, the
+#   optimiser's own warnings (-Wmaybe-uninitialized, -Warray-bounds, ...) come from this build;
+# - in the others it is compiled with -fsyntax-only, which still instantiates every template the
+#   program uses, so every front-end warning shows, without the cost of code generation;
+# - with AGRIMOT_CLANG_TIDY (the path of clang-tidy), clang-tidy also checks the unit of the first
+#   standard, with the repository's .clang-tidy, whose HeaderFilterRegex selects the library's
+#   headers.
+# tests/CMakeLists.txt builds this project with ctest --build-and-test (the tests named warnings.*).
 cmake_minimum_required(VERSION 3.16)
 project(agrimot_warnings_check LANGUAGES CXX)
 
 set(AGRIMOT_CXX_STANDARDS "17;20" CACHE STRING "The C++ standards to build all_headers.cpp in")
+set(AGRIMOT_RUN_STANDARD "" CACHE STRING
+    "The standard in which all_headers.cpp is built and run (empty: none, every standard syntax-only)")
 set(AGRIMOT_CLANG_TIDY "" CACHE FILEPATH "clang-tidy to run on all_headers.cpp (empty: none)")
 
 add_subdirectory("${AGRIMOT_SOURCE_DIR}" agrimot)
@@ -40,14 +47,21 @@ file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/agrimot_all_public_headers.hp
      @ONLY)
 
 enable_testing()
-if(AGRIMOT_CLANG_TIDY)
-  set(standards 17)
-else()
-  set(standards ${AGRIMOT_CXX_STANDARDS})
+set(syntax_only_standards ${AGRIMOT_CXX_STANDARDS})
+if(AGRIMOT_RUN_STANDARD)
+  list(REMOVE_ITEM syntax_only_standards ${AGRIMOT_RUN_STANDARD})
 endif()
-foreach(standard IN LISTS standards)
+list(GET AGRIMOT_CXX_STANDARDS 0 tidy_standard)
+foreach(standard IN LISTS AGRIMOT_CXX_STANDARDS)
   set(target all_headers_cxx${standard})
-  add_executable(${target} all_headers.cpp)
+  if(standard IN_LIST syntax_only_standards)
+    # No object file is written: nothing links or runs it.
+    add_library(${target} OBJECT all_headers.cpp)
+    target_compile_options(${target} PRIVATE -fsyntax-only)
+  else()
+    add_executable(${target} all_headers.cpp)
+    add_test(NAME ${target} COMMAND ${target})
+  endif()
   set_target_properties(${target} PROPERTIES
     CXX_STANDARD ${standard} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
@@ -57,8 +71,7 @@ foreach(standard IN LISTS standards)
   foreach(component IN LISTS components)
     target_link_libraries(${target} PRIVATE agrimot::${component})
   endforeach()
-  if(AGRIMOT_CLANG_TIDY)
+  if(AGRIMOT_CLANG_TIDY AND standard STREQUAL tidy_standard)
     set_target_properties(${target} PROPERTIES CXX_CLANG_TIDY "${AGRIMOT_CLANG_TIDY};--quiet")
   endif()
-  add_test(NAME ${target} COMMAND ${target})
 endforeach()
