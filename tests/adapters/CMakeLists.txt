@@ -20,5 +20,6 @@ endif()
 if(TARGET agrimot::opencv AND TARGET agrimot::l515 AND TARGET agrimot::abb AND TARGET agrimot::io)
   agrimot_add_test(agrimot_adapters_real_data_tests
     SOURCES real_data_test.cpp
-    LIBS agrimot::opencv agrimot::l515 agrimot::abb agrimot::io)
+    LIBS agrimot::opencv agrimot::l515 agrimot::abb agrimot::io
+    OPTIMIZED)
 endif()

@@ -4,5 +4,7 @@ agrimot_add_test(agrimot_filter_tests
 # The 10^6-step stability test is an executable of its own, built with optimization in every build
 # type: at -O0 Eigen's fixed-size arithmetic is ~100 times slower and the test would take minutes.
 # (In one executable with the other filter tests, the linker may keep their -O0 copies of the
-# shared template code.)
-agrimot_add_test(agrimot_filter_stability_tests SOURCES kalman_stability_test.cpp OPTIMIZED)
+# shared template code.) Not instrumented by the sanitizers, which run the same predict and update
+# code in agrimot_filter_tests: under them its unit compiles and runs several times slower.
+agrimot_add_test(agrimot_filter_stability_tests SOURCES kalman_stability_test.cpp
+  OPTIMIZED UNINSTRUMENTED)

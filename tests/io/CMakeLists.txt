@@ -1,6 +1,6 @@
 agrimot_add_test(agrimot_io_pcd_tests
   SOURCES lzf_test.cpp pcd_header_test.cpp pcd_read_test.cpp pcd_write_test.cpp pcd_real_test.cpp
-  LIBS agrimot::io)
+  LIBS agrimot::io OPTIMIZED)
 
 agrimot_add_test(agrimot_io_dataset_tests
   SOURCES dataset_round_trip_test.cpp dataset_errors_test.cpp dataset_schema_test.cpp

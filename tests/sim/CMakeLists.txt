@@ -1,7 +1,7 @@
 find_package(Threads REQUIRED)
 agrimot_add_test(agrimot_sim_tests
   SOURCES renderer_test.cpp camera_path_test.cpp sequence_test.cpp random_test.cpp
-  LIBS agrimot::sim Threads::Threads)
+  LIBS agrimot::sim Threads::Threads OPTIMIZED)
 
 # Lifting simulated frames (sphere fits over thousands of points; all 700 frames of the default
 # greenhouse for the detector calibration) takes seconds when optimised and many minutes at -O0,

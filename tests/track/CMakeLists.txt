@@ -11,7 +11,8 @@ agrimot_add_test(agrimot_track_tests
     motion_test.cpp
     probe_columns_test.cpp
     spatial_index_test.cpp
-    user_model_test.cpp)
+    user_model_test.cpp
+  OPTIMIZED)
 
 find_package(CLI11 CONFIG QUIET)
 if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO)
