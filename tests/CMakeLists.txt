@@ -23,16 +23,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(agrimot_catch_main PRIVATE -fno-sanitize=all)
 endif()
 
-# Catch2 and Eigen dominate compile time: precompiled once, in an otherwise empty target, for the
-# test executables built at -O0. Those optimised in Debug builds (OPTIMIZED) are one unity unit
-# each, for which a precompiled header of their own would only add its own compilation (a
-# precompiled header holds the optimisation level, so they cannot share this one).
+# Catch2 and Eigen dominate the parsing of a test unit: precompiled once for the test executables
+# built at -O0, and once for those optimised in Debug builds (OPTIMIZED, and instrumented; a
+# precompiled header holds the optimisation level and the sanitizer flags, so they cannot share
+# one), each in an otherwise empty target.
 if(AGRIMOT_PRECOMPILE_HEADERS)
   file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp"
        CONTENT "// Holds the tests' precompiled header.\n")
   add_library(agrimot_test_pch OBJECT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp")
-  target_link_libraries(agrimot_test_pch PRIVATE agrimot_test_options)
-  target_precompile_headers(agrimot_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+  add_library(agrimot_test_pch_optimized OBJECT "${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp")
+  agrimot_optimize_in_debug(agrimot_test_pch_optimized)
+  foreach(pch agrimot_test_pch agrimot_test_pch_optimized)
+    target_link_libraries(${pch} PRIVATE agrimot_test_options)
+    target_precompile_headers(${pch} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+  endforeach()
 endif()
 
 # agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>] [OPTIMIZED [UNINSTRUMENTED]])
@@ -52,6 +56,9 @@ function(agrimot_add_test name)
     agrimot_optimize_in_debug(${name} UNINSTRUMENTED)
   elseif(arg_OPTIMIZED)
     agrimot_optimize_in_debug(${name})
+    if(AGRIMOT_PRECOMPILE_HEADERS)
+      target_precompile_headers(${name} REUSE_FROM agrimot_test_pch_optimized)
+    endif()
   elseif(AGRIMOT_PRECOMPILE_HEADERS)
     target_precompile_headers(${name} REUSE_FROM agrimot_test_pch)
   endif()

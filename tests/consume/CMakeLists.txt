@@ -5,11 +5,10 @@
 # by linking the component (isolation.cmake). Each project's own tests run with ctest.
 
 set(consume_prefix "${CMAKE_CURRENT_BINARY_DIR}/prefix")
+# The projects check packaging, not the library's code (which the unit tests run instrumented):
+# built with this build's compiler and that compiler's default flags, as a user's project is.
 set(consume_options
   "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
-  "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
-  "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
-  "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
   "-DAGRIMOT_CONSUMER_MAIN=${CMAKE_CURRENT_SOURCE_DIR}/consumer_main.cpp")
 
 add_test(NAME consume.install

@@ -60,10 +60,11 @@ foreach(doc IN LISTS agrimot_doc_files)
       file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${target}.cpp" CONTENT "${code}" @ONLY)
       add_executable(${target} "${CMAKE_CURRENT_BINARY_DIR}/${target}.cpp")
       target_link_libraries(${target} PRIVATE ${libs} agrimot_warnings)
-      # Checks, not programs to debug: no debug information, which would double their compile
-      # time.
+      # Checks that the programs build and run as shown, not programs to debug: no debug
+      # information, and no sanitizer instrumentation (the library code they call runs
+      # instrumented in the unit tests), each of which would double their compile time.
       if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-        target_compile_options(${target} PRIVATE -g0)
+        target_compile_options(${target} PRIVATE -g0 -fno-sanitize=all)
       endif()
       # A program that renders the simulated greenhouse is compute-bound, like the sim tests.
       if(code MATCHES "agrimot/sim/")
