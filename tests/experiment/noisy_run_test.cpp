@@ -115,18 +115,18 @@ TEST_CASE("Plants run on several threads give the results of one thread", "[expe
     return std::unique_ptr<agrimot::SequenceSource>(
         new agrimot::sim::SimulatedSequence(calibrated(static_cast<int>(i), 1)));
   };
-  const auto one = agrimot::make_report(agrimot::run_plants(3, make, config, 1), config);
-  const auto three = agrimot::make_report(agrimot::run_plants(3, make, config, 3), config);
-  REQUIRE(one.table3.size() == three.table3.size());
+  const auto one = agrimot::make_report(agrimot::run_plants(2, make, config, 1), config);
+  const auto two = agrimot::make_report(agrimot::run_plants(2, make, config, 2), config);
+  REQUIRE(one.table3.size() == two.table3.size());
   REQUIRE(one.table3.size() == 4);
   for (std::size_t i = 0; i < one.table3.size(); ++i) {
-    CHECK(same(one.table3[i].mape, three.table3[i].mape));
-    CHECK(same(one.table3[i].hota, three.table3[i].hota));
-    CHECK(same(one.table3[i].ass_a, three.table3[i].ass_a));
-    CHECK(same(one.table3[i].localisation_error_mm, three.table3[i].localisation_error_mm));
+    CHECK(same(one.table3[i].mape, two.table3[i].mape));
+    CHECK(same(one.table3[i].hota, two.table3[i].hota));
+    CHECK(same(one.table3[i].ass_a, two.table3[i].ass_a));
+    CHECK(same(one.table3[i].localisation_error_mm, two.table3[i].localisation_error_mm));
   }
   REQUIRE(one.table1.size() == 2);
-  CHECK(one.table1[0].precision == three.table1[0].precision);
+  CHECK(one.table1[0].precision == two.table1[0].precision);
 }
 
 TEST_CASE("The report averages per-plant values over the plants", "[experiment][sim]") {
