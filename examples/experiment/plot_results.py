@@ -13,6 +13,7 @@ import os
 import sys
 
 import matplotlib
+import numpy
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -95,10 +96,10 @@ def figure8(path, out):
     if not runs:
         return
     fig, axes = plt.subplots(1, len(runs), figsize=(6 * len(runs), 7), squeeze=False)
-    xs = [p[0] for p in data["points_xz"]]
-    zs = [p[1] for p in data["points_xz"]]
+    # One array, not lists: matplotlib converts a list of 10^5 floats element by element.
+    points = numpy.asarray(data["points_xz"], dtype=float).reshape(-1, 2)
     for ax, run in zip(axes[0], runs):
-        ax.scatter(xs, zs, s=0.2, c="0.6", linewidths=0)
+        ax.scatter(points[:, 0], points[:, 1], s=0.2, c="0.6", linewidths=0)
         for t in run["tracks"]:
             colour = "red" if t["false_positive"] else "tab:blue"
             ax.add_patch(Circle((t["x"], t["z"]), t["radius"], fill=False, color=colour, lw=1.5))
