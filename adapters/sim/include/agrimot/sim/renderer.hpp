@@ -50,33 +50,44 @@ struct PixelRect {
   bool empty() const noexcept { return col0 >= col1 || row0 >= row1; }
 };
 
-/// The pixels whose centres fall inside the projection of the camera-frame box [lo, hi]; the
-/// whole image when part of the box lies behind the near plane.
+/// The pixels whose centres fall inside the projection of the part of the camera-frame box
+/// [lo, hi] beyond the near plane.
+///
+/// Every pixel a primitive draws is among them: a drawn surface point lies inside the primitive's
+/// box (as its box contains it) and at z > near_plane (the draw functions test t > near_plane), so
+/// inside the box cut at the near plane, [lo, hi] with lo.z raised to near_plane. That cut box
+/// lies in front of the camera, where the projection maps segments to segments, so its image is
+/// the convex hull of its eight projected corners and lies inside their bounding rectangle. Where
+/// the box is cut, the rectangle grows by one pixel on each side: a hit computed with rounding
+/// may lie outside the exact box by a rounding error, a tiny fraction of a pixel, and such a
+/// pixel is still tested.
 inline PixelRect pixel_rect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                             const PinholeCamera& camera) {
-  const PixelRect all{0, camera.width, 0, camera.height};
-  if (lo.z() <= near_plane) return hi.z() <= near_plane ? PixelRect{0, 0, 0, 0} : all;
+  if (hi.z() <= near_plane) return PixelRect{0, 0, 0, 0};
+  const bool cut = lo.z() <= near_plane;
+  const double z0 = cut ? near_plane : lo.z();
   double u0 = std::numeric_limits<double>::infinity();
   double u1 = -u0;
   double v0 = u0;
   double v1 = -u0;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d p((i & 1) != 0 ? hi.x() : lo.x(), (i & 2) != 0 ? hi.y() : lo.y(),
-                            (i & 4) != 0 ? hi.z() : lo.z());
+                            (i & 4) != 0 ? hi.z() : z0);
     const Eigen::Vector2d uv = camera.project(p);
     u0 = std::min(u0, uv.x());
     u1 = std::max(u1, uv.x());
     v0 = std::min(v0, uv.y());
     v1 = std::max(v1, uv.y());
   }
+  const double margin = cut ? 1.0 : 0.0;
   const auto clamp_to = [](double x, int n) {
     return static_cast<int>(std::min(std::max(x, 0.0), static_cast<double>(n)));
   };
   // Pixel c's centre c + 0.5 lies in [u0, u1] for c in [ceil(u0 - 0.5), floor(u1 - 0.5)].
-  return {clamp_to(std::ceil(u0 - 0.5), camera.width),
-          clamp_to(std::floor(u1 - 0.5) + 1, camera.width),
-          clamp_to(std::ceil(v0 - 0.5), camera.height),
-          clamp_to(std::floor(v1 - 0.5) + 1, camera.height)};
+  return {clamp_to(std::ceil(u0 - 0.5 - margin), camera.width),
+          clamp_to(std::floor(u1 - 0.5 + margin) + 1, camera.width),
+          clamp_to(std::ceil(v0 - 0.5 - margin), camera.height),
+          clamp_to(std::floor(v1 - 0.5 + margin) + 1, camera.height)};
 }
 
 /// The camera-frame axis-aligned box of a box given by centre and half extent in the robot frame.
@@ -245,12 +256,20 @@ inline void draw_cylinder(const Cylinder& s, const Eigen::Isometry3d& to_camera,
   }
 }
 
+/// The floor row by row. A point t (x, y, 1) beyond the near plane needs t = np / denom > 0, so
+/// denom of np's sign. Along a row, denom = n.x · x + d0 is monotone in the column, as computed:
+/// x grows with the column, and rounding a product by a constant or a sum with a constant is
+/// monotone. A row whose first and last columns both lack np's sign therefore has no such column,
+/// and is skipped without changing a pixel; the rows below the horizon are drawn pixel by pixel.
 inline void draw_floor(const Eigen::Isometry3d& to_camera, const PixelRays& rays,
                        RenderedView& view) {
   const Eigen::Vector3d n = to_camera.linear().col(2);  // robot +z in the camera frame
   const double np = n.dot(to_camera.translation());     // plane: n · p = n · origin
+  if (np == 0 || view.width == 0) return;               // the camera lies in the floor's plane
+  const auto in_front = [np](double denom) { return np > 0 ? denom > 0 : denom < 0; };
   for (int row = 0; row < view.height; ++row) {
     const double d0 = n.y() * rays.y[static_cast<std::size_t>(row)] + n.z();
+    if (!in_front(n.x() * rays.x.front() + d0) && !in_front(n.x() * rays.x.back() + d0)) continue;
     for (int col = 0; col < view.width; ++col) {
       const double denom = n.x() * rays.x[static_cast<std::size_t>(col)] + d0;
       if (denom == 0) continue;
