@@ -3,6 +3,11 @@ agrimot_add_test(agrimot_sim_tests
   SOURCES renderer_test.cpp camera_path_test.cpp sequence_test.cpp random_test.cpp
   LIBS agrimot::sim Threads::Threads)
 
+# The renderer against the plain one (tests/sim/reference_renderer.hpp), which tests every
+# primitive on every pixel: tens of millions of ray tests a frame, optimised in every build type.
+agrimot_add_test(agrimot_sim_render_tests SOURCES renderer_reference_test.cpp
+  LIBS agrimot::sim OPTIMIZED)
+
 # Lifting simulated frames (sphere fits over thousands of points; all 700 frames of the default
 # greenhouse for the detector calibration) takes seconds when optimised and many minutes at -O0,
 # so these tests are optimised in every build type; and they are not instrumented by the
