@@ -7,4 +7,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 
 add_subdirectory(assign)
 add_subdirectory(eval)
+if(TARGET agrimot::sim)
+  add_subdirectory(sim)
+endif()
 add_subdirectory(track)
