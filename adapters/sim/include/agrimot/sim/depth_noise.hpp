@@ -65,23 +65,39 @@ inline void put_point(PointCloud<float>& cloud, int row, int col, double z, doub
                             static_cast<float>(scale)));
 }
 
-/// The depth of pixel (row, col) after the flying-pixel fault, or its own depth.
+/// The depth of pixel (row, col) after the flying-pixel fault, or its own depth. `far` is the
+/// first of its finite 4-neighbours (up, down, left, right) whose depth differs most from its own;
+/// the pixel flies, with probability p, when that difference exceeds `jump`.
+///
+/// Most pixels lie inside a surface, so the largest difference is found first, without `far`: a
+/// pixel whose largest difference is at most `jump` keeps its depth and draws nothing, as a search
+/// for `far` would find a neighbour at that same difference. Only the others search for `far`.
 inline double flying_depth(const RenderedView& view, int row, int col, double jump, double p,
                            Random& rng) {
   const std::size_t i = view.index(row, col);
   const float* d = view.depth.data();
   const double z = d[i];
-  double far = z;
-  const auto consider = [&](std::size_t j) {
-    const double zn = d[j];
-    if (std::isfinite(zn) && std::abs(zn - z) > std::abs(far - z)) far = zn;
-  };
   const auto w = static_cast<std::size_t>(view.width);
-  if (row > 0) consider(i - w);
-  if (row + 1 < view.height) consider(i + w);
-  if (col > 0) consider(i - 1);
-  if (col + 1 < view.width) consider(i + 1);
-  if (std::abs(far - z) <= jump || !rng.bernoulli(p)) return z;
+  const bool up = row > 0;
+  const bool down = row + 1 < view.height;
+  const bool left = col > 0;
+  const bool right = col + 1 < view.width;
+  const auto difference = [&](bool inside, std::size_t j) {
+    if (!inside) return 0.0;
+    const double zn = d[j];
+    return std::isfinite(zn) ? std::abs(zn - z) : 0.0;
+  };
+  const double largest = std::max(std::max(difference(up, i - w), difference(down, i + w)),
+                                  std::max(difference(left, i - 1), difference(right, i + 1)));
+  if (largest <= jump || !rng.bernoulli(p)) return z;
+  double far = z;
+  const auto consider = [&](bool inside, std::size_t j) {
+    if (inside && difference(inside, j) > std::abs(far - z)) far = d[j];
+  };
+  consider(up, i - w);
+  consider(down, i + w);
+  consider(left, i - 1);
+  consider(right, i + 1);
   return z + rng.uniform() * (far - z);
 }
 
