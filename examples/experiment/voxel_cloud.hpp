@@ -34,31 +34,27 @@ class VoxelCloud {
 
   /// Adds the valid points of a camera-frame cloud, taken to the robot frame by T_rob_cam.
   void add(const PointCloudView<float>& cloud, const Eigen::Isometry3d& T_rob_cam) {
-    // Neighbouring pixels mostly fall into one voxel, so the voxel of the previous point is kept
-    // at hand: the map's elements stay where they are when it grows, and each voxel still gets
-    // its points in the order they come.
-    Sum* last = nullptr;
-    std::uint64_t last_key = 0;
     for (int row = 0; row < cloud.height(); ++row) {
       for (int col = 0; col < cloud.width(); ++col) {
         const Eigen::Vector3f p = cloud.point(row, col);
         if (!PointCloudView<float>::is_valid(p)) continue;
-        const Eigen::Vector3d q = T_rob_cam * p.cast<double>();
-        std::uint64_t key = 0;
-        if (!voxel_key(q, key)) continue;
-        if (last == nullptr || key != last_key) {
-          last = &voxels_[key];
-          last_key = key;
-        }
-        last->add(q);
+        add(T_rob_cam * p.cast<double>());
       }
     }
   }
 
   /// Adds one robot-frame point.
   void add(const Eigen::Vector3d& p) {
-    std::uint64_t key = 0;
-    if (voxel_key(p, key)) voxels_[key].add(p);
+    if (!region_.contains(p)) return;
+    const Eigen::Vector3d cell = (p / voxel_size_).array().floor();
+    if ((cell.array().abs() >= double(half_range)).any()) return;
+    const auto code = [](double c) {
+      return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + half_range);
+    };
+    const std::uint64_t key = (code(cell.x()) << 42) | (code(cell.y()) << 21) | code(cell.z());
+    Sum& s = voxels_[key];
+    s.sum += p;
+    ++s.count;
   }
 
   /// Number of occupied voxels.
@@ -86,23 +82,7 @@ class VoxelCloud {
   struct Sum {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     std::int64_t count = 0;
-    void add(const Eigen::Vector3d& p) {
-      sum += p;
-      ++count;
-    }
   };
-
-  /// The key of p's voxel; false when p lies outside the region or the voxel range.
-  bool voxel_key(const Eigen::Vector3d& p, std::uint64_t& key) const {
-    if (!region_.contains(p)) return false;
-    const Eigen::Vector3d cell = (p / voxel_size_).array().floor();
-    if ((cell.array().abs() >= double(half_range)).any()) return false;
-    const auto code = [](double c) {
-      return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + half_range);
-    };
-    key = (code(cell.x()) << 42) | (code(cell.y()) << 21) | code(cell.z());
-    return true;
-  }
 
   double voxel_size_;
   Roid region_;
