@@ -18,7 +18,14 @@ namespace {
 
 /// The L515 colour camera at a fifth of its resolution (the same field of view): the plain
 /// renderer tests every primitive on every pixel, 25 times fewer here.
-const PinholeCamera kSmallCamera{192, 108, 136.0, 136.0, 96.0, 54.0};
+const PinholeCamera small_camera{192, 108, 136.0, 136.0, 96.0, 54.0};
+
+/// The bits of a float, so that depths compare bit for bit (+0 and −0 apart, NaN equal to itself).
+std::uint32_t bits(float f) {
+  std::uint32_t b = 0;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
 
 /// The pixels where two views differ in depth (bit for bit) or label.
 struct Difference {
@@ -33,7 +40,7 @@ Difference compare(const RenderedView& a, const RenderedView& b) {
   REQUIRE(a.label.size() == b.label.size());
   Difference d;
   for (std::size_t i = 0; i < a.depth.size(); ++i) {
-    if (std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0) ++d.depth;
+    if (bits(a.depth[i]) != bits(b.depth[i])) ++d.depth;
     if (a.label[i] != b.label[i]) ++d.label;
   }
   return d;
@@ -107,7 +114,7 @@ TEST_CASE("render draws the default greenhouse as the plain per-pixel renderer d
     const Greenhouse g = make_greenhouse(v.seed, v.plant, GreenhouseConfig{});
     for (const std::size_t k : v.positions) {
       CAPTURE(v.seed, v.plant, k);
-      require_same_frames(g.scene, kSmallCamera, path[k].T_rob_cam);
+      require_same_frames(g.scene, small_camera, path[k].T_rob_cam);
     }
   }
 }
@@ -118,7 +125,7 @@ TEST_CASE("render agrees with the plain renderer on primitives around and behind
     const Scene scene = random_scene(seed, 60, 60, 20);
     for (const Eigen::Isometry3d& pose : poses_in_scene()) {
       CAPTURE(seed);
-      require_same_frames(scene, kSmallCamera, pose);
+      require_same_frames(scene, small_camera, pose);
       for (const Fruit& f : scene.fruits) across += across_near_plane(f, pose) ? 1 : 0;
     }
   }
