@@ -51,16 +51,16 @@ struct PixelRect {
 };
 
 /// The pixels whose centres fall inside the projection of the part of the camera-frame box
-/// [lo, hi] beyond the near plane.
+/// [lo, hi] beyond the near plane: the only pixels a primitive with that box draws.
 ///
-/// Every pixel a primitive draws is among them: a drawn surface point lies inside the primitive's
-/// box (as its box contains it) and at z > near_plane (the draw functions test t > near_plane), so
-/// inside the box cut at the near plane, [lo, hi] with lo.z raised to near_plane. That cut box
-/// lies in front of the camera, where the projection maps segments to segments, so its image is
-/// the convex hull of its eight projected corners and lies inside their bounding rectangle. Where
-/// the box is cut, the rectangle grows by one pixel on each side: a hit computed with rounding
-/// may lie outside the exact box by a rounding error, a tiny fraction of a pixel, and such a
-/// pixel is still tested.
+/// They hold every pixel whose ray meets the primitive beyond the near plane: such a point lies in
+/// the primitive's box (which contains it) and at z > near_plane (the draw functions test
+/// t > near_plane), so in the box cut at the near plane, [lo, hi] with lo.z raised to near_plane.
+/// The cut box lies in front of the camera, where the projection maps segments to segments, so its
+/// image is the convex hull of its eight projected corners, inside their bounding rectangle. Where
+/// the box is cut, the rectangle grows by one pixel on each side, so that a hit that rounding puts
+/// outside the exact box (by a tiny fraction of a pixel) is still drawn, as a test of every pixel
+/// would draw it.
 inline PixelRect pixel_rect(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                             const PinholeCamera& camera) {
   if (hi.z() <= near_plane) return PixelRect{0, 0, 0, 0};
