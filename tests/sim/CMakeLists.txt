@@ -4,9 +4,11 @@ agrimot_add_test(agrimot_sim_tests
   LIBS agrimot::sim Threads::Threads OPTIMIZED)
 
 # The renderer against the plain one (tests/sim/reference_renderer.hpp), which tests every
-# primitive on every pixel: tens of millions of ray tests a frame, optimised in every build type.
+# primitive on every pixel: tens of millions of ray tests a frame, optimised in every build type
+# and not instrumented by the sanitizers (minutes under them; the renderer runs instrumented in
+# agrimot_sim_tests).
 agrimot_add_test(agrimot_sim_render_tests SOURCES renderer_reference_test.cpp
-  LIBS agrimot::sim OPTIMIZED)
+  LIBS agrimot::sim OPTIMIZED UNINSTRUMENTED)
 
 # Lifting simulated frames (sphere fits over thousands of points; all 700 frames of the default
 # greenhouse for the detector calibration) takes seconds when optimised and many minutes at -O0,
