@@ -5,4 +5,5 @@ agrimot_add_test(agrimot_perception_tests
     mask_test.cpp
     roi_test.cpp
     sensor_model_test.cpp
+    sphere_fit_reference_test.cpp
     sphere_fit_test.cpp)

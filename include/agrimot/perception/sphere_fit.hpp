@@ -163,63 +163,151 @@ SphereEstimate<Scalar> algebraic_sphere(const std::vector<Eigen::Matrix<Scalar, 
   return {SphereFitStatus::ok, m + s * c, s * std::sqrt(1 + c.squaredNorm())};
 }
 
-/// Residual e of point p for the sphere (c, r), and its gradient j = ∂e/∂(c, r) when asked.
-/// surface: e = |p − c| − r. range: with v = p/|p|, s = v·c and D = r² − |c|² + s², the ray
-/// meets the sphere first at t = s − √D and e = |p| − t. A ray that misses (D < 0) gets
-/// e = (|p| − s) ± √−D, the sign of |p| − s: continuous at D = 0, and never smaller in size than
-/// at grazing incidence, so a candidate cannot lower its cost by letting rays miss.
+/// The points of one refinement, in fit order, as columns: x, y, z and, for the range residual,
+/// what it needs of each point alone, computed once instead of in every Levenberg–Marquardt
+/// pass (the sphere changes from pass to pass, the points do not): the range |p| and the unit
+/// view ray v = p/|p|.
 template <class Scalar>
-Scalar sphere_residual(const Eigen::Matrix<Scalar, 3, 1>& p, const Eigen::Matrix<Scalar, 3, 1>& c,
-                       Scalar r, SphereResidual kind, Eigen::Matrix<Scalar, 4, 1>* j) {
-  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
-  if (kind == SphereResidual::surface) {
-    const Vector3 d = p - c;
-    const Scalar dist = d.norm();
-    if (j != nullptr) {
-      *j << (dist > 0 ? Vector3(-d / dist) : Vector3::Zero()), Scalar(-1);
+struct RefinementPoints {
+  using Column = Eigen::Array<Scalar, Eigen::Dynamic, 1>;
+  Column x, y, z;
+  Column range, vx, vy, vz;  // range residual only
+
+  /// The points `idx` of `pts`, with their ranges and rays when `kind` is range.
+  void assign(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+              const std::vector<std::size_t>& idx, SphereResidual kind) {
+    const auto n = static_cast<Eigen::Index>(idx.size());
+    const Eigen::Index rays = kind == SphereResidual::range ? n : 0;
+    x.resize(n);
+    y.resize(n);
+    z.resize(n);
+    range.resize(rays);
+    vx.resize(rays);
+    vy.resize(rays);
+    vz.resize(rays);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Matrix<Scalar, 3, 1>& p = pts[idx[static_cast<std::size_t>(i)]];
+      x(i) = p.x();
+      y(i) = p.y();
+      z(i) = p.z();
+      if (rays == 0) continue;
+      range(i) = p.norm();
+      const Eigen::Matrix<Scalar, 3, 1> v = p / range(i);
+      vx(i) = v.x();
+      vy(i) = v.y();
+      vz(i) = v.z();
     }
-    return dist - r;
   }
-  const Scalar range = p.norm();
-  const Vector3 v = p / range;
-  const Scalar s = v.dot(c);
-  const Scalar D = r * r - c.squaredNorm() + s * s;
-  const Scalar q = std::sqrt(std::abs(D));
-  // e = (range − s) + sign·√|D|; ∂√|D| = ±∂D / (2√|D|), ∂D/∂c = 2(s v − c), ∂D/∂r = 2r.
-  const Scalar sign = D >= 0 ? Scalar(1) : (range >= s ? Scalar(-1) : Scalar(1));
-  const Scalar e = D >= 0 ? range - s + q : range - s - sign * q;
-  if (j != nullptr) {
-    const Scalar q_safe = std::max(q, Scalar(1e-12) * r);
-    *j << -v + sign * (s * v - c) / q_safe, sign * r / q_safe;
+
+  Eigen::Index size() const noexcept { return x.size(); }
+};
+
+/// Square roots of a column, correctly rounded as std::sqrt's are. Eigen's vectorised square
+/// root of doubles is the processor's correctly rounded instruction; for floats, under
+/// EIGEN_FAST_MATH (its default), it is an approximation, so float columns take std::sqrt.
+template <class Derived>
+auto correctly_rounded_sqrt(const Eigen::ArrayBase<Derived>& a) {
+  using Scalar = typename Derived::Scalar;
+  if constexpr (std::is_same<Scalar, double>::value) {
+    return a.sqrt();
+  } else {
+    return a.unaryExpr([](Scalar v) { return std::sqrt(v); });
   }
-  return e;
 }
 
+/// Residuals e and their gradients j = ∂e/∂(c, r) of a block of at most `capacity` points.
 template <class Scalar>
-Scalar sphere_cost(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
-                   const std::vector<std::size_t>& idx, const Eigen::Matrix<Scalar, 3, 1>& c,
-                   Scalar r, SphereResidual kind) {
+struct ResidualBlock {
+  static constexpr int capacity = 128;
+  using Column = Eigen::Array<Scalar, Eigen::Dynamic, 1, 0, capacity, 1>;
+  Column e, jx, jy, jz, jr;
+};
+
+/// The residuals, and with `gradients` their gradients, of points [begin, begin + n) of `pts`
+/// for the sphere (c, r). surface: e = |p − c| − r. range: with v the point's view ray,
+/// s = v·c and D = r² − |c|² + s², the ray meets the sphere first at t = s − √D and
+/// e = |p| − t. A ray that misses (D < 0) gets e = (|p| − s) ± √−D, the sign of |p| − s:
+/// continuous at D = 0, and never smaller in size than at grazing incidence, so a candidate
+/// cannot lower its cost by letting rays miss.
+///
+/// The block is computed column by column, each column in one array expression (several points
+/// at a time where the processor can). Every point's values are the same sequence of correctly
+/// rounded operations as a loop over the points would perform, |p − c|² and v·c summed x, y, z
+/// from the left, and the passes below add them up in point order, so the fit is the same
+/// whichever vector instructions compute it.
+template <SphereResidual kind, class Scalar>
+void residual_block(const RefinementPoints<Scalar>& pts, Eigen::Index begin, Eigen::Index n,
+                    const Eigen::Matrix<Scalar, 3, 1>& c, Scalar r, bool gradients,
+                    ResidualBlock<Scalar>& out) {
+  using Column = typename ResidualBlock<Scalar>::Column;
+  if (kind == SphereResidual::surface) {
+    const Column dx = pts.x.segment(begin, n) - c.x();
+    const Column dy = pts.y.segment(begin, n) - c.y();
+    const Column dz = pts.z.segment(begin, n) - c.z();
+    const Column dist = correctly_rounded_sqrt(dx * dx + dy * dy + dz * dz);
+    out.e = dist - r;
+    if (!gradients) return;
+    out.jx = -dx / dist;
+    out.jy = -dy / dist;
+    out.jz = -dz / dist;
+    out.jr.setConstant(n, Scalar(-1));
+    if (!(dist > 0).all()) {  // a point at the centre: no direction, gradient 0 in c
+      out.jx = (dist > 0).select(out.jx, Scalar(0));
+      out.jy = (dist > 0).select(out.jy, Scalar(0));
+      out.jz = (dist > 0).select(out.jz, Scalar(0));
+    }
+    return;
+  }
+  const auto range = pts.range.segment(begin, n);
+  const auto vx = pts.vx.segment(begin, n);
+  const auto vy = pts.vy.segment(begin, n);
+  const auto vz = pts.vz.segment(begin, n);
+  const Column s = vx * c.x() + vy * c.y() + vz * c.z();
+  const Column D = (r * r - c.squaredNorm()) + s * s;
+  const Column q = correctly_rounded_sqrt(D.abs());
+  // e = (|p| − s) + sign·√|D|; ∂√|D| = ±∂D / (2√|D|), ∂D/∂c = 2(s v − c), ∂D/∂r = 2r.
+  const Column miss_sign = (range >= s).select(Column::Constant(n, Scalar(-1)), Scalar(1));
+  const Column sign = (D >= 0).select(Column::Constant(n, Scalar(1)), miss_sign);
+  out.e = (D >= 0).select(range - s + q, range - s - sign * q);
+  if (!gradients) return;
+  const Column q_safe = q.max(Scalar(1e-12) * r);
+  out.jx = -vx + sign * (s * vx - c.x()) / q_safe;
+  out.jy = -vy + sign * (s * vy - c.y()) / q_safe;
+  out.jz = -vz + sign * (s * vz - c.z()) / q_safe;
+  out.jr = sign * r / q_safe;
+}
+
+/// Σe² over the points at the sphere (c, r), summed in point order.
+template <SphereResidual kind, class Scalar>
+Scalar sphere_cost(const RefinementPoints<Scalar>& pts, const Eigen::Matrix<Scalar, 3, 1>& c,
+                   Scalar r) {
+  ResidualBlock<Scalar> block;
   Scalar cost = 0;
-  for (std::size_t i : idx) {
-    const Scalar e = sphere_residual<Scalar>(pts[i], c, r, kind, nullptr);
-    cost += e * e;
+  for (Eigen::Index b = 0; b < pts.size(); b += ResidualBlock<Scalar>::capacity) {
+    const Eigen::Index n = std::min<Eigen::Index>(ResidualBlock<Scalar>::capacity, pts.size() - b);
+    residual_block<kind>(pts, b, n, c, r, false, block);
+    for (Eigen::Index i = 0; i < n; ++i) cost += block.e(i) * block.e(i);
   }
   return cost;
 }
 
-/// Gauss–Newton matrix A = JᵀJ and gradient g = Jᵀe of the residuals with respect to (c, r).
-template <class Scalar>
-void sphere_normal_equations(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
-                             const std::vector<std::size_t>& idx,
-                             const Eigen::Matrix<Scalar, 3, 1>& c, Scalar r, SphereResidual kind,
+/// Gauss–Newton matrix A = JᵀJ and gradient g = Jᵀe of the residuals with respect to (c, r),
+/// summed in point order.
+template <SphereResidual kind, class Scalar>
+void sphere_normal_equations(const RefinementPoints<Scalar>& pts,
+                             const Eigen::Matrix<Scalar, 3, 1>& c, Scalar r,
                              Eigen::Matrix<Scalar, 4, 4>& A, Eigen::Matrix<Scalar, 4, 1>& g) {
+  ResidualBlock<Scalar> block;
   A.setZero();
   g.setZero();
-  Eigen::Matrix<Scalar, 4, 1> j;
-  for (std::size_t i : idx) {
-    const Scalar e = sphere_residual(pts[i], c, r, kind, &j);
-    A.noalias() += j * j.transpose();
-    g += e * j;
+  for (Eigen::Index b = 0; b < pts.size(); b += ResidualBlock<Scalar>::capacity) {
+    const Eigen::Index n = std::min<Eigen::Index>(ResidualBlock<Scalar>::capacity, pts.size() - b);
+    residual_block<kind>(pts, b, n, c, r, true, block);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Matrix<Scalar, 4, 1> j(block.jx(i), block.jy(i), block.jz(i), block.jr(i));
+      A.noalias() += j * j.transpose();
+      g += block.e(i) * j;
+    }
   }
 }
 
@@ -234,11 +322,11 @@ struct RefinedSphere {
 
 /// Levenberg–Marquardt on the residuals of `kind`, Marquardt's diagonal scaling; steps that do
 /// not lower the cost or would make the radius non-positive are refused and the damping raised.
-template <class Scalar>
-RefinedSphere<Scalar> refine_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
-                                    const std::vector<std::size_t>& idx,
+/// Each candidate costs one pass over the points (sphere_pass).
+template <SphereResidual kind, class Scalar>
+RefinedSphere<Scalar> refine_sphere(const RefinementPoints<Scalar>& pts,
                                     const Eigen::Matrix<Scalar, 3, 1>& c0, Scalar r0,
-                                    SphereResidual kind, const SphereFitOptions& options) {
+                                    const SphereFitOptions& options) {
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
   using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
@@ -246,7 +334,7 @@ RefinedSphere<Scalar> refine_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1
   const Scalar step_tolerance = static_cast<Scalar>(options.step_tolerance);
   Vector3 c = c0;
   Scalar r = r0;
-  Scalar cost = sphere_cost(pts, idx, c, r, kind);
+  Scalar cost = sphere_cost<kind>(pts, c, r);
   Scalar lambda = Scalar(1e-3);
   Matrix4 A;
   Vector4 g;
@@ -254,7 +342,7 @@ RefinedSphere<Scalar> refine_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1
   bool converged = false;
   while (it < options.max_iterations && !converged) {
     ++it;
-    sphere_normal_equations(pts, idx, c, r, kind, A, g);
+    sphere_normal_equations<kind>(pts, c, r, A, g);
     bool moved = false;
     while (lambda <= lambda_max && !moved && !converged) {
       Matrix4 damped = A;
@@ -270,7 +358,7 @@ RefinedSphere<Scalar> refine_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1
       }
       const Vector3 c_new = c + delta.template head<3>();
       const Scalar r_new = r + delta(3);
-      const Scalar cost_new = r_new > 0 ? sphere_cost(pts, idx, c_new, r_new, kind)
+      const Scalar cost_new = r_new > 0 ? sphere_cost<kind>(pts, c_new, r_new)
                                         : std::numeric_limits<Scalar>::infinity();
       if (cost_new < cost) {
         c = c_new;
@@ -284,7 +372,7 @@ RefinedSphere<Scalar> refine_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1
     }
     if (!moved) converged = true;  // no step lowers the cost: at the minimum to precision
   }
-  sphere_normal_equations(pts, idx, c, r, kind, A, g);
+  sphere_normal_equations<kind>(pts, c, r, A, g);
   return {c, r, cost, A, it};
 }
 
@@ -423,18 +511,20 @@ BasicSphereFit<Scalar> fit_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>
   }
   const Scalar tolerance = static_cast<Scalar>(options.degeneracy_tolerance);
   const Scalar t = static_cast<Scalar>(options.inlier_threshold);
+  detail::RefinementPoints<Scalar> used;
   for (int round = 0;; ++round) {
     const detail::SphereEstimate<Scalar> start = detail::algebraic_sphere(pts, idx, tolerance);
     if (start.status != SphereFitStatus::ok) {
       fit.status = start.status;
       return fit;
     }
-    detail::RefinedSphere<Scalar> refined = detail::refine_sphere(
-        pts, idx, start.center, start.radius, SphereResidual::surface, options);
+    used.assign(pts, idx, options.residual);
+    detail::RefinedSphere<Scalar> refined =
+        detail::refine_sphere<SphereResidual::surface>(used, start.center, start.radius, options);
     if (options.residual == SphereResidual::range) {
       const int surface_iterations = refined.iterations;
-      refined = detail::refine_sphere(pts, idx, refined.center, refined.radius,
-                                      SphereResidual::range, options);
+      refined = detail::refine_sphere<SphereResidual::range>(used, refined.center, refined.radius,
+                                                             options);
       refined.iterations += surface_iterations;
     }
     std::vector<std::size_t> reselected;
