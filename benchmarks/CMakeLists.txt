@@ -7,4 +7,5 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 
 add_subdirectory(assign)
 add_subdirectory(eval)
+add_subdirectory(perception)
 add_subdirectory(track)
