@@ -5,7 +5,7 @@ Reads the JSON of agrimot_perception_bench (BM_LiftScaling cases) and writes the
 
     build/bench/bin/agrimot_perception_bench --benchmark_filter=BM_LiftScaling \\
         --benchmark_out=scaling.json --benchmark_out_format=json
-    python3 benchmarks/perception/plot_scaling.py scaling.json docs/perception_scaling.svg
+    /usr/bin/python3 benchmarks/perception/plot_scaling.py scaling.json docs/perception_scaling.svg
 """
 import json
 import sys
