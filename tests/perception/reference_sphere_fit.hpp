@@ -139,7 +139,7 @@ class ReferenceSphereFit {
     return D >= 0 ? range - s + q : range - s - sign * q;
   }
 
-  Scalar cost(const Indices& idx, const Vector3& c, Scalar r, SphereResidual kind) const {
+  Scalar cost_at(const Indices& idx, const Vector3& c, Scalar r, SphereResidual kind) const {
     Scalar sum = 0;
     Vector4 j;
     for (std::size_t i : idx) {
@@ -165,7 +165,7 @@ class ReferenceSphereFit {
   int refine(const Indices& idx, SphereResidual kind, Vector3& c, Scalar& r, Scalar& cost_out,
              Matrix4& A) const {
     const Scalar tolerance = static_cast<Scalar>(o_.step_tolerance);
-    Scalar f = cost(idx, c, r, kind);
+    Scalar f = cost_at(idx, c, r, kind);
     Scalar lambda = Scalar(1e-3);
     Vector4 g;
     int it = 0;
@@ -185,8 +185,8 @@ class ReferenceSphereFit {
         } else {
           const Vector3 c_new = c + delta.template head<3>();
           const Scalar r_new = r + delta(3);
-          const Scalar f_new =
-              r_new > 0 ? cost(idx, c_new, r_new, kind) : std::numeric_limits<Scalar>::infinity();
+          const Scalar f_new = r_new > 0 ? cost_at(idx, c_new, r_new, kind)
+                                         : std::numeric_limits<Scalar>::infinity();
           if (f_new < f) {
             c = c_new;
             r = r_new;

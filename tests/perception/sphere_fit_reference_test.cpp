@@ -65,7 +65,7 @@ std::vector<Vector3d> random_cap(std::mt19937_64& rng) {
   const int k = static_cast<int>(leaves * n);
   const std::vector<Vector3d> leaf =
       agrimot_test::sample_leaf(c, r, 1.5 * r, 0.01 + 0.05 * unit(rng), k, rng);
-  for (int i = 0; i < k; ++i) pts[static_cast<std::size_t>(3 * i) % pts.size()] = leaf[i];
+  for (std::size_t i = 0; i < leaf.size(); ++i) pts[3 * i % pts.size()] = leaf[i];
   return pts;
 }
 
@@ -88,6 +88,7 @@ TEST_CASE("fit_sphere of float points equals the plain reference fit in float") 
   for (int trial = 0; trial < 10; ++trial) {
     const std::vector<Vector3d> pts = random_cap(rng);
     std::vector<Eigen::Vector3f> ptsf;
+    ptsf.reserve(pts.size());
     for (const Vector3d& p : pts) ptsf.push_back(p.cast<float>());
     for (const SphereFitOptions& o : all_options()) {
       INFO("trial " << trial << ", ransac " << o.ransac);
