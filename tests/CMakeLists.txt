@@ -39,12 +39,15 @@ if(AGRIMOT_PRECOMPILE_HEADERS)
   endforeach()
 endif()
 
-# agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>] [OPTIMIZED [UNINSTRUMENTED]])
+# agrimot_add_test(<name> SOURCES <files...> [LIBS <targets...>] [OPTIMIZED [UNINSTRUMENTED]]
+#                  [COST <seconds>])
 # One Catch2 executable whose test cases ctest discovers one by one. OPTIMIZED: compute-bound
 # tests (whole frames rendered and fitted), see agrimot_optimize_in_debug, which also says what
 # UNINSTRUMENTED means.
+# COST: a guess of the seconds its slowest case takes, for ctest to start such cases first in a
+# build that has no timings of its own yet (so that the run does not end on one of them alone).
 function(agrimot_add_test name)
-  cmake_parse_arguments(arg "OPTIMIZED;UNINSTRUMENTED" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "OPTIMIZED;UNINSTRUMENTED" "COST" "SOURCES;LIBS" ${ARGN})
   if(arg_UNINSTRUMENTED AND NOT arg_OPTIMIZED)
     message(FATAL_ERROR "agrimot_add_test(${name}): UNINSTRUMENTED is a kind of OPTIMIZED")
   endif()
@@ -62,26 +65,35 @@ function(agrimot_add_test name)
   elseif(AGRIMOT_PRECOMPILE_HEADERS)
     target_precompile_headers(${name} REUSE_FROM agrimot_test_pch)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  set(properties "")
+  if(arg_COST)
+    set(properties PROPERTIES COST ${arg_COST})
+  endif()
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " ${properties})
 endfunction()
 
-foreach(layer core filter assign track perception eval dataset adapters layout)
+# The folders whose units take longest to compile come first: ninja starts ready units in the
+# order the build files list them, and a clean build should not end on one of them alone.
+# The experiment driver is application code, built with the examples.
+if(TARGET agrimot_experiment_driver)
+  add_subdirectory(experiment)
+endif()
+foreach(layer perception track)
   add_subdirectory(${layer})
 endforeach()
+if(TARGET agrimot::sim)
+  add_subdirectory(sim)
+endif()
+foreach(layer core filter assign eval dataset adapters layout)
+  add_subdirectory(${layer})
+endforeach()
+if(TARGET agrimot::io)
+  add_subdirectory(io)
+endif()
 add_subdirectory(headers)
 option(AGRIMOT_BUILD_DOCS_TESTS "Compile and run every C++ block of README.md and docs/*.md" ON)
 if(AGRIMOT_BUILD_DOCS_TESTS)
   add_subdirectory(docs)
-endif()
-if(TARGET agrimot::io)
-  add_subdirectory(io)
-endif()
-if(TARGET agrimot::sim)
-  add_subdirectory(sim)
-endif()
-# The experiment driver is application code, built with the examples.
-if(TARGET agrimot_experiment_driver)
-  add_subdirectory(experiment)
 endif()
 
 # A user's program that includes every public header, at strict warnings as errors, in C++17 and
@@ -123,7 +135,12 @@ elseif(AGRIMOT_BUILD_WARNINGS_TESTS)
         ${test_command})
   endfunction()
   agrimot_warnings_test(gcc "${AGRIMOT_GXX}" -DCMAKE_BUILD_TYPE=Release -DAGRIMOT_RUN_STANDARD=17)
-  agrimot_warnings_test(clang "${AGRIMOT_CLANGXX}" "-DAGRIMOT_CLANG_TIDY=${AGRIMOT_CLANG_TIDY}")
+  # Clang in two projects, which ctest runs side by side: C++20, and C++17 with clang-tidy.
+  agrimot_warnings_test(clang "${AGRIMOT_CLANGXX}" -DAGRIMOT_CXX_STANDARDS=20)
+  agrimot_warnings_test(clang_tidy "${AGRIMOT_CLANGXX}" -DAGRIMOT_CXX_STANDARDS=17
+                        "-DAGRIMOT_CLANG_TIDY=${AGRIMOT_CLANG_TIDY}")
+  # Among the longest tests: started first (see COST above).
+  set_tests_properties(warnings.gcc warnings.clang warnings.clang_tidy PROPERTIES COST 100)
 endif()
 
 option(AGRIMOT_BUILD_CONSUMER_TESTS "Build small projects against the package (install, FetchContent, add_subdirectory)" ON)

@@ -24,6 +24,8 @@ function(agrimot_consumer_test name)
       --build-run-dir "${CMAKE_CURRENT_BINARY_DIR}/${name}"
       --build-options ${consume_options} ${ARGN}
       --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+  # A project configured and built: started early (see agrimot_add_test's COST).
+  set_tests_properties(consume.${name} PROPERTIES COST 20)
 endfunction()
 
 agrimot_consumer_test(find_package "-DCMAKE_PREFIX_PATH=${consume_prefix}")

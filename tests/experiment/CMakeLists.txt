@@ -7,7 +7,7 @@ agrimot_add_test(agrimot_experiment_tests
     oracle_run_test.cpp
     noisy_run_test.cpp
   LIBS agrimot_experiment_driver
-  OPTIMIZED)
+  OPTIMIZED COST 60)
 
 if(TARGET agrimot-experiment)
   agrimot_add_test(agrimot_experiment_cli_tests SOURCES agrimot_experiment_cli_test.cpp

@@ -16,4 +16,4 @@ agrimot_add_test(agrimot_sim_render_tests SOURCES renderer_reference_test.cpp
 # sanitizers (minutes even at -O1), which run the renderer, the detector and the lift on fewer
 # frames in agrimot_sim_tests, agrimot_perception_tests and agrimot_experiment_tests.
 agrimot_add_test(agrimot_sim_lift_tests SOURCES oracle_lift_test.cpp calibration_test.cpp
-  LIBS agrimot::sim Threads::Threads OPTIMIZED UNINSTRUMENTED)
+  LIBS agrimot::sim Threads::Threads OPTIMIZED UNINSTRUMENTED COST 60)

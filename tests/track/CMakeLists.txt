@@ -57,4 +57,4 @@ add_test(NAME "agrimot_concurrent_readers: const members are race-free under Thr
                     "-DAGRIMOT_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include"
     --test-command concurrent_readers)
 set_tests_properties("agrimot_concurrent_readers: const members are race-free under ThreadSanitizer"
-  PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:exitcode=66")
+  PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:exitcode=66" COST 20)
