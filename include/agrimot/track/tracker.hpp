@@ -104,7 +104,10 @@ class Tracker {
   /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). Throws
   /// InvalidArgument, before changing anything, for a bad stamp or a detection whose mean or
   /// covariance is not finite, symmetric and positive definite. An empty frame is a frame in
-  /// which every track misses.
+  /// which every track misses. Throws NumericalError when a track's covariance, or its innovation
+  /// covariance with a detection, is no longer positive definite in floating point (which
+  /// validated input reaches only at extreme scales); part of the frame may then be applied
+  /// already.
   FrameResult step(const std::vector<DetectionType>& detections, Scalar stamp) {
     FrameResult result;
     step(detections, stamp, result);
@@ -284,9 +287,8 @@ class Tracker {
       detail::resize_with_headroom(row_position_, row + std::size_t{1});
       detail::resize_with_headroom(row_llt_, row + std::size_t{1});
     }
-    // Written in place into storage kept from frame to frame: building each row anew would clear
-    // it first, and a copy would read whole vectors back from the scalar stores that made them,
-    // which the store buffer cannot forward.
+    // Written in place into storage kept from frame to frame, which a frame like earlier ones
+    // then reuses without allocating.
     Gaussian<Scalar, 3>& predicted = row_position_[row];
     predicted.mean = track.state().mean.template head<3>();
     predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
@@ -303,8 +305,8 @@ class Tracker {
 
   void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
     detail::resize_with_headroom(result.detection_track, detections.size());
-    // By detection: most detections are matched, so the test below is well predicted, where many
-    // rows are not. The order of the updates does not matter; each touches one track.
+    // By detection: most detections are matched, where many rows are not. The order of the
+    // updates does not matter; each touches one track.
     for (std::size_t j = 0; j < detections.size(); ++j) {
       const int row = assignment_.col_to_row(static_cast<int>(j));
       if (row < 0) continue;
