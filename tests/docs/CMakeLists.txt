@@ -62,7 +62,7 @@ foreach(doc IN LISTS agrimot_doc_files)
       target_link_libraries(${target} PRIVATE ${libs} agrimot_warnings)
       # Checks that the programs build and run as shown, not programs to debug: no debug
       # information, and no sanitizer instrumentation (the library code they call runs
-      # instrumented in the unit tests), each of which would double their compile time.
+      # instrumented in the unit tests), which together cost them about a sixth more compile time.
       if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         target_compile_options(${target} PRIVATE -g0 -fno-sanitize=all)
       endif()

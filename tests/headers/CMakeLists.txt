@@ -21,7 +21,7 @@
 #   which do not use Eigen or nlohmann-json, and agrimot headers that do not reach it — and those
 #   are compiled here without it, so none of them can need it.
 # So a header compiles here if and only if it compiles alone.
-option(AGRIMOT_BUILD_HEADER_TESTS "Compile every public header on its own (about 60 s of CPU)" ON)
+option(AGRIMOT_BUILD_HEADER_TESTS "Compile every public header on its own (about 85 s of CPU)" ON)
 if(NOT AGRIMOT_BUILD_HEADER_TESTS)
   return()
 endif()

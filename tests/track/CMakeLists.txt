@@ -23,7 +23,7 @@ if(AGRIMOT_BUILD_EXAMPLES AND CLI11_FOUND AND AGRIMOT_WITH_IO)
 endif()
 
 # Replaces the global operator new to count allocations: an executable of its own, optimised and
-# without the sanitizers' instrumentation (which would count their own bookkeeping).
+# without the sanitizers' instrumentation, as a user's release build runs the tracker.
 agrimot_add_test(agrimot_track_allocation_tests SOURCES allocation_test.cpp OPTIMIZED UNINSTRUMENTED)
 
 # A motion model that misses a requirement is rejected with one sentence naming it
