@@ -77,6 +77,7 @@ endfunction()
 # The experiment driver is application code, built with the examples.
 if(TARGET agrimot_experiment_driver)
   add_subdirectory(experiment)
+  add_subdirectory(tools)
 endif()
 foreach(layer perception track)
   add_subdirectory(${layer})

@@ -4,14 +4,13 @@
 ///   agrimot-eval --gt GT.txt --tracker TR.txt [--out FILE] [--table]
 ///   agrimot-eval --gt-dir G --tracker-dir T   (G/<seq>/gt.txt and T/<seq>/tracker.txt)
 ///
-/// Exit codes: 0 success, 2 a file that cannot be read or is malformed, other non-zero values
-/// for command-line errors.
+/// Exit codes: 0 success; 2 a bad command line, a file that cannot be read, is malformed or
+/// cannot be written, or any other failure, with one line on stderr (docs/robustness.md).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -23,6 +22,9 @@
 #include "agrimot/io/mot_metrics_json.hpp"
 #include "agrimot/io/mot_txt.hpp"
 
+#include "../common/output_file.hpp"
+#include "../common/tool_main.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -33,10 +35,56 @@ struct SequenceFiles {
   std::string tracker;
 };
 
+/// Throws ParseError naming `folder` unless its name can be written in JSON (UTF-8).
+void check_utf8_name(const std::string& name, const std::string& folder) {
+  try {
+    (void)nlohmann::json(name).dump();
+  } catch (const nlohmann::json::exception&) {
+    throw agrimot::ParseError(folder, 0, "the folder's name is not valid UTF-8");
+  }
+}
+
 /// The sequence of a single file pair is named after the folder holding the tracker file.
 std::string sequence_name(const std::string& tracker_file) {
-  const std::string name = fs::absolute(tracker_file).parent_path().filename().string();
+  const fs::path folder = fs::absolute(tracker_file).parent_path();
+  const std::string name = folder.filename().string();
+  check_utf8_name(name, folder.string());
   return name.empty() ? "sequence" : name;
+}
+
+/// The sequence of a file pair, its frames renumbered 1, 2, ... in order without the frame numbers
+/// that neither file uses. Exact: a frame without boxes adds nothing to any metric of a whole
+/// sequence (CLEAR's "previous frame" is the previous one with boxes on both sides, as in
+/// TrackEval); and the memory of the evaluation then follows the boxes, not the largest frame
+/// number a file names.
+agrimot::MotSequence read_pair(const SequenceFiles& f) {
+  std::vector<agrimot::io::MotRecord> gt = agrimot::io::read_mot_txt(f.gt);
+  std::vector<agrimot::io::MotRecord> tracker = agrimot::io::read_mot_txt(f.tracker);
+  std::vector<std::size_t> frames;
+  frames.reserve(gt.size() + tracker.size());
+  for (const auto* side : {&gt, &tracker}) {
+    for (const auto& r : *side) frames.push_back(r.frame);
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  for (auto* side : {&gt, &tracker}) {
+    for (auto& r : *side) {
+      r.frame = static_cast<std::size_t>(std::lower_bound(frames.begin(), frames.end(), r.frame) -
+                                         frames.begin()) +
+                1;
+    }
+  }
+  const auto boxes = [](const std::string& path, auto make) {
+    try {
+      return make();
+    } catch (const agrimot::InvalidArgument& e) {
+      throw agrimot::ParseError(path, 0, e.what());
+    }
+  };
+  agrimot::FrameBoxes gt_boxes = boxes(f.gt, [&] { return agrimot::io::ground_truth_boxes(gt); });
+  agrimot::FrameBoxes tracker_boxes =
+      boxes(f.tracker, [&] { return agrimot::io::tracker_boxes(tracker); });
+  return agrimot::MotSequence(std::move(gt_boxes), std::move(tracker_boxes));
 }
 
 /// Every <seq> with gt_dir/<seq>/gt.txt, paired with tracker_dir/<seq>/tracker.txt.
@@ -47,6 +95,7 @@ std::vector<SequenceFiles> sequences_in(const std::string& gt_dir, const std::st
     const fs::path gt = e.path() / "gt.txt";
     if (!e.is_directory() || !fs::is_regular_file(gt)) continue;
     const std::string seq = e.path().filename().string();
+    check_utf8_name(seq, e.path().string());
     const fs::path tracker = fs::path(tracker_dir) / seq / "tracker.txt";
     if (!fs::is_regular_file(tracker)) {
       throw agrimot::ParseError(tracker.string(), 0, "missing tracker file for sequence " + seq);
@@ -84,14 +133,14 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Evaluates MOTChallenge tracker output against ground truth (HOTA, CLEAR-MOT, IDF1, as "
       "TrackEval) and prints the metrics as JSON."};
-  std::string gt, tracker, gt_dir, tracker_dir, out_file;
+  std::string gt, tracker, gt_dir, tracker_dir, out_file = "-";
   bool table = false;
   auto* gt_opt = app.add_option("--gt", gt, "ground-truth file (MOTChallenge txt)");
   auto* tracker_opt = app.add_option("--tracker", tracker, "tracker file (MOTChallenge txt)");
   auto* gt_dir_opt = app.add_option("--gt-dir", gt_dir, "folder holding <sequence>/gt.txt");
   auto* tracker_dir_opt =
       app.add_option("--tracker-dir", tracker_dir, "folder holding <sequence>/tracker.txt");
-  app.add_option("--out", out_file, "write the JSON to this file instead of stdout");
+  app.add_option("--out", out_file, "write the JSON to this file instead of stdout (-)");
   app.add_flag("--table", table, "also print a table of the main metrics to stderr");
   gt_opt->needs(tracker_opt);
   tracker_opt->needs(gt_opt);
@@ -99,14 +148,11 @@ int main(int argc, char** argv) {
   tracker_dir_opt->needs(gt_dir_opt);
   gt_opt->excludes(gt_dir_opt);
   gt_dir_opt->excludes(gt_opt);
-  CLI11_PARSE(app, argc, argv);
-  if (gt.empty() && gt_dir.empty()) {
-    std::cerr << "agrimot-eval: give --gt and --tracker, or --gt-dir and --tracker-dir\n"
-              << app.help();
-    return 1;
-  }
-
-  try {
+  return agrimot_tools::tool_main("agrimot-eval", app, argc, argv, [&] {
+    if (gt.empty() && gt_dir.empty()) {
+      throw agrimot::Error("give --gt and --tracker, or --gt-dir and --tracker-dir (see --help)");
+    }
+    agrimot_tools::OutputFile out(out_file);
     const std::vector<SequenceFiles> files =
         gt.empty() ? sequences_in(gt_dir, tracker_dir)
                    : std::vector<SequenceFiles>{{sequence_name(tracker), gt, tracker}};
@@ -115,8 +161,7 @@ int main(int argc, char** argv) {
     nlohmann::ordered_json json;
     json["sequences"] = nlohmann::ordered_json::object();
     for (const SequenceFiles& f : files) {
-      const agrimot::MotResult r =
-          agrimot::evaluate_mot(agrimot::io::read_mot_sequence(f.gt, f.tracker));
+      const agrimot::MotResult r = agrimot::evaluate_mot(read_pair(f));
       json["sequences"][f.name] = agrimot::io::mot_result_json(r);
       rows.emplace_back(f.name, r);
       results.push_back(r);
@@ -124,21 +169,9 @@ int main(int argc, char** argv) {
     const agrimot::MotResult combined = agrimot::combine_mot(results);
     json["combined"] = agrimot::io::mot_result_json(combined);
     rows.emplace_back("COMBINED", combined);
-
-    const std::string text = json.dump(2) + "\n";
-    if (out_file.empty()) {
-      std::cout << text;
-    } else {
-      std::ofstream out(out_file);
-      if (!(out << text)) throw agrimot::Error(out_file + ": cannot write file");
-    }
+    out.stage(json.dump(2) + "\n");
+    out.commit();
     if (table) print_table(rows);
-  } catch (const agrimot::Error& e) {
-    std::cerr << "agrimot-eval: " << e.what() << '\n';
-    return 2;
-  } catch (const fs::filesystem_error& e) {
-    std::cerr << "agrimot-eval: " << e.what() << '\n';
-    return 2;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -1,6 +1,7 @@
 // agrimot-experiment: the paper's experiment end to end (§2.5, Tables 1-3, Figures 7-8) on the
 // simulated greenhouse or on a dataset folder. Every plant is read and tracked before anything is
-// written; the results go to a staging folder that replaces --out only when it is complete.
+// written; the results and figures go to a staging folder that replaces --out in one rename only
+// when it is complete (docs/robustness.md).
 #include <unistd.h>
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -23,10 +25,14 @@
 #include "experiment_report.hpp"
 #include "run_plants.hpp"
 
+#include "../common/pending_outputs.hpp"
 #include "../common/simulation_options.hpp"
+#include "../common/staging_folder.hpp"
+#include "../common/tool_main.hpp"
 #include "plant_files.hpp"
 #include "results_json.hpp"
 #include "results_markdown.hpp"
+#include "run_program.hpp"
 
 namespace {
 
@@ -92,6 +98,11 @@ Plants simulated_plants(const Options& o) {
 
 Plants dataset_plants(const Options& o) {
   if (!fs::is_directory(o.dataset)) throw agrimot::ParseError(o.dataset, 0, "not a folder");
+  try {
+    (void)nlohmann::json(o.dataset).dump();  // results.json names the dataset
+  } catch (const nlohmann::json::exception&) {
+    throw agrimot::ParseError(o.dataset, 0, "the folder's path is not valid UTF-8");
+  }
   std::vector<std::string> folders = agrimot::io::list_sequence_folders(o.dataset);
   if (folders.empty()) throw agrimot::ParseError(o.dataset, 0, "holds no sequence folder");
   if (o.plants) {
@@ -101,6 +112,16 @@ Plants dataset_plants(const Options& o) {
                                     std::to_string(folders.size()) + " sequence folders");
     }
     folders.resize(static_cast<std::size_t>(*o.plants));
+  }
+  // The plants' names name their output files: two alike would write over each other.
+  std::map<std::string, std::string> folder_of_name;
+  for (const std::string& folder : folders) {
+    const std::string name = agrimot::io::SequenceFolder(folder).sequence().name;
+    const auto [it, added] = folder_of_name.emplace(name, folder);
+    if (!added) {
+      throw agrimot::ParseError(folder, 0,
+                                "sequence name '" + name + "' is also that of " + it->second);
+    }
   }
   Plants p;
   p.count = folders.size();
@@ -144,12 +165,6 @@ void write_results(const fs::path& dir, const agrimot::ExperimentConfig& config,
       dir / "results.json", agrimot_experiment::results_json(config, data, report).dump(2) + "\n");
 }
 
-/// Moves the complete staging folder to `out`, replacing an earlier results folder.
-void publish(const fs::path& staging, const fs::path& out) {
-  if (fs::exists(out)) fs::remove_all(out);
-  fs::rename(staging, out);
-}
-
 /// The plotting script: next to the executable, else in the source tree.
 std::string plot_script() {
   std::error_code ec;
@@ -161,19 +176,19 @@ std::string plot_script() {
   return AGRIMOT_PLOT_SCRIPT;
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 /// The first Python that has matplotlib: python3 on the PATH, else Debian's.
 std::optional<std::string> python_with_matplotlib() {
   for (const char* python : {"python3", "/usr/bin/python3"}) {
-    const std::string probe = std::string(python) + " -c 'import matplotlib' >/dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) return std::string(python);
+    if (agrimot_experiment::run_program({python, "-c", "import matplotlib"}, true) == 0) {
+      return std::string(python);
+    }
   }
   return std::nullopt;
 }
 
-/// Draws the figures into `out`; false when the script failed.
-bool make_figures(const fs::path& out) {
+/// Draws the figures into `folder` (the staging folder: they are published with the results);
+/// false when the script failed.
+bool make_figures(const fs::path& folder, const fs::path& out) {
   const std::string script = plot_script();
   const std::optional<std::string> python = python_with_matplotlib();
   if (!python) {
@@ -182,9 +197,9 @@ bool make_figures(const fs::path& out) {
               << script << " " << out.string() << "\n";
     return true;
   }
-  const std::string command = *python + " " + quoted(script) + " " + quoted(out.string());
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "agrimot-experiment: the figure script failed: " << command << "\n";
+  if (agrimot_experiment::run_program({*python, script, folder.string()}, false) != 0) {
+    std::cerr << "agrimot-experiment: the figure script failed: " << *python << " " << script << " "
+              << out.string() << "\n";
     return false;
   }
   return true;
@@ -234,17 +249,14 @@ int run(const Options& o) {
   data.heights = o.sim.heights;
   data.viewpoints = o.sim.viewpoints;
   data.detector = o.sim.detector;
-  const fs::path staging = out.string() + ".partial";
-  fs::remove_all(staging);
-  try {
-    write_results(staging, config, data, results, report);
-    publish(staging, out);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(staging, ignored);
-    throw;
+  agrimot_tools::StagingFolder staging(out);
+  {
+    const auto lock = agrimot_tools::PendingOutputs::instance().hold();
+    write_results(staging.path(), config, data, results, report);
   }
-  const bool figures_ok = !o.figures || make_figures(out);
+  const bool figures_ok = !o.figures || make_figures(staging.path(), out);
+  check_out(out);  // still free, or results, after the run's minutes
+  staging.commit(agrimot_tools::StagingFolder::Existing::replace);
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   print_summary(report, out, elapsed.count());
   return figures_ok ? 0 : 1;
@@ -264,14 +276,5 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "Worker threads (0: one per hardware thread)")
       ->capture_default_str();
   app.add_flag("!--no-figures", o.figures, "Do not run the plotting script");
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const agrimot::Error& e) {
-    std::cerr << "agrimot-experiment: " << e.what() << "\n";
-    return 2;
-  } catch (const fs::filesystem_error& e) {
-    std::cerr << "agrimot-experiment: " << e.what() << "\n";
-    return 2;
-  }
+  return agrimot_tools::tool_main("agrimot-experiment", app, argc, argv, [&] { return run(o); });
 }

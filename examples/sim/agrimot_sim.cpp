@@ -1,6 +1,7 @@
 // agrimot-sim: writes the simulated greenhouse as a dataset folder, one sequence folder per plant
 // (docs/dataset-format.md), for agrimot-experiment --dataset or any other reader. The folder is
-// written under a staging name and moved into place only when every plant is complete.
+// written under a staging name and moved into place only when every plant is complete
+// (docs/robustness.md).
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -10,7 +11,10 @@
 #include <agrimot/io/dataset.hpp>
 #include <agrimot/sim/simulated_sequence.hpp>
 
+#include "../common/pending_outputs.hpp"
 #include "../common/simulation_options.hpp"
+#include "../common/staging_folder.hpp"
+#include "../common/tool_main.hpp"
 
 namespace {
 
@@ -24,21 +28,18 @@ struct Options {
 
 void run(const Options& o) {
   const fs::path out(o.out);
-  if (fs::exists(out)) throw agrimot::ParseError(o.out, 0, "already exists");
-  const fs::path staging = o.out + ".partial";
-  fs::remove_all(staging);
-  try {
-    for (int plant = 0; plant < o.plants; ++plant) {
-      const agrimot::sim::SimulatedSequence sequence(o.sim.config(plant));
-      agrimot::io::write_sequence_folder((staging / sequence.sequence().name).string(), sequence);
-      std::cerr << "agrimot-sim: plant " << plant + 1 << "/" << o.plants << " written\n";
+  if (fs::exists(fs::symlink_status(out))) throw agrimot::ParseError(o.out, 0, "already exists");
+  agrimot_tools::StagingFolder staging(out);
+  for (int plant = 0; plant < o.plants; ++plant) {
+    const agrimot::sim::SimulatedSequence sequence(o.sim.config(plant));
+    {
+      const auto lock = agrimot_tools::PendingOutputs::instance().hold();
+      agrimot::io::write_sequence_folder((staging.path() / sequence.sequence().name).string(),
+                                         sequence);
     }
-    fs::rename(staging, out);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(staging, ignored);
-    throw;
+    std::cerr << "agrimot-sim: plant " << plant + 1 << "/" << o.plants << " written\n";
   }
+  staging.commit(agrimot_tools::StagingFolder::Existing::refuse);
 }
 
 }  // namespace
@@ -49,15 +50,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "Dataset folder to create")->required();
   app.add_option("--plants", o.plants, "Plants")->check(CLI::PositiveNumber)->capture_default_str();
   o.sim.add_to(app);
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return agrimot_tools::tool_main("agrimot-sim", app, argc, argv, [&] {
     run(o);
-  } catch (const agrimot::Error& e) {
-    std::cerr << "agrimot-sim: " << e.what() << "\n";
-    return 2;
-  } catch (const fs::filesystem_error& e) {
-    std::cerr << "agrimot-sim: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -1,8 +1,9 @@
 // agrimot-track: the world model over 3D detections computed elsewhere (Python, ROS, ...).
 // Reads newline-delimited JSON frames from a file or stdin, writes the final world model as JSON
 // and, optionally, the per-frame confirmed tracks in MOTChallenge format. Every input line is read
-// and tracked before anything is written, so a bad line leaves no partial output.
-#include <cstdio>
+// and tracked before anything is written, and the outputs replace what was there only once both
+// are written (docs/robustness.md).
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -15,6 +16,9 @@
 #include <agrimot/io/detection_frame_json.hpp>
 #include <agrimot/io/mot_txt.hpp>
 #include <agrimot/io/world_model_json.hpp>
+
+#include "../common/output_file.hpp"
+#include "../common/tool_main.hpp"
 
 namespace {
 
@@ -57,29 +61,53 @@ void append_mot_records(const agrimot::io::DetectionFrame& frame,
   }
 }
 
-/// Writes `text` to `path` ("-" is stdout) through a temporary file renamed into place.
-void write_output(const std::string& path, const std::string& text) {
-  if (path == "-") {
-    std::cout << text;
-    return;
-  }
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream file(partial, std::ios::binary);
-    file << text;
-    if (!file) throw agrimot::Error("cannot write " + partial);
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    throw agrimot::Error("cannot move " + partial + " to " + path);
+/// The longest input line read: a frame of 20,000 detections takes about 3 MB.
+constexpr std::size_t max_line_bytes = std::size_t{64} << 20;
+
+/// Reads the next line, without its '\n', into `line`; false at the end of the input. Throws
+/// ParseError for a line longer than max_line_bytes before storing more of it.
+bool read_line(std::istream& in, std::string& line, const std::string& name, std::size_t number) {
+  line.clear();
+  std::streambuf& buffer = *in.rdbuf();
+  for (;;) {
+    const int c = buffer.sbumpc();
+    if (c == std::char_traits<char>::eof()) return !line.empty();
+    if (c == '\n') return true;
+    if (line.size() == max_line_bytes) {
+      throw agrimot::ParseError(name, number, "line longer than 64 MiB");
+    }
+    line.push_back(static_cast<char>(c));
   }
 }
 
-void run(const Options& options) {
+/// The tracker's failure on a frame, under the name and number of its line.
+template <class Step>
+void step_line(const std::string& name, std::size_t number, Step&& step) {
+  try {
+    step();
+  } catch (const agrimot::ParseError&) {
+    throw;
+  } catch (const agrimot::Error& e) {
+    throw agrimot::ParseError(name, number, e.what());
+  } catch (const std::bad_alloc&) {
+    throw agrimot::ParseError(name, number, "out of memory");
+  }
+}
+
+int run(const Options& options) {
+  // Every output is checked before any input is read, and written only once all of it is.
+  agrimot_tools::OutputFile world_model(options.out);
+  std::optional<agrimot_tools::OutputFile> mot_file;
+  if (!options.mot.empty()) mot_file.emplace(options.mot);
+
   std::ifstream file;
   std::istream* in = &std::cin;
   const std::string name = options.input == "-" ? std::string("<stdin>") : options.input;
   if (options.input != "-") {
-    file.open(options.input);
+    if (std::filesystem::is_directory(options.input)) {
+      throw agrimot::ParseError(options.input, 0, "is a folder, not a file");
+    }
+    file.open(options.input, std::ios::binary);
     if (!file) throw agrimot::ParseError(options.input, 0, "cannot open file");
     in = &file;
   }
@@ -88,27 +116,29 @@ void run(const Options& options) {
   agrimot::FrameResult result;
   std::optional<std::int64_t> previous_frame;
   std::string line;
-  for (std::size_t number = 1; std::getline(*in, line); ++number) {
+  for (std::size_t number = 1; read_line(*in, line, name, number); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto frame = agrimot::io::parse_detection_frame(line, name, number);
-    if (frame.frame < 1 || (previous_frame && frame.frame <= *previous_frame)) {
-      throw agrimot::ParseError(name, number, "frame must be >= 1 and increase from line to line");
-    }
-    previous_frame = frame.frame;
-    try {
+    step_line(name, number, [&] {
+      const auto frame = agrimot::io::parse_detection_frame(line, name, number);
+      if (frame.frame < 1 || (previous_frame && frame.frame <= *previous_frame)) {
+        throw agrimot::Error("frame must be >= 1 and increase from line to line");
+      }
+      previous_frame = frame.frame;
       tracker.step(frame.detections, frame.stamp, result);
-    } catch (const agrimot::InvalidArgument& e) {
-      throw agrimot::ParseError(name, number, e.what());
-    }
-    append_mot_records(frame, result, tracker, mot);
+      append_mot_records(frame, result, tracker, mot);
+    });
   }
-  if (in->bad()) throw agrimot::ParseError(name, 0, "read error");
-  write_output(options.out, agrimot::io::world_model_to_json(tracker.tracks()).dump(2) + "\n");
-  if (!options.mot.empty()) {
+  world_model.stage(agrimot::io::world_model_to_json(tracker.tracks()).dump(2) + "\n");
+  if (mot_file) {
     std::ostringstream text;
     agrimot::io::write_mot_txt(text, mot);
-    write_output(options.mot, text.str());
+    mot_file->stage(text.str());
   }
+  // Both or neither: an interruption waits for the two renames.
+  const auto lock = agrimot_tools::PendingOutputs::instance().hold();
+  world_model.commit();
+  if (mot_file) mot_file->commit();
+  return 0;
 }
 
 }  // namespace
@@ -127,12 +157,5 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "innovation"}));
   app.add_option("--out", options.out, "World model JSON output; - for stdout");
   app.add_option("--mot", options.mot, "MOTChallenge output of the confirmed tracks per frame");
-  CLI11_PARSE(app, argc, argv);
-  try {
-    run(options);
-  } catch (const agrimot::Error& e) {
-    std::cerr << "agrimot-track: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return agrimot_tools::tool_main("agrimot-track", app, argc, argv, [&] { return run(options); });
 }
