@@ -38,6 +38,18 @@ TEST_CASE("FrameBoxes rejects bad boxes", "[eval][frame_boxes]") {
                   InvalidArgument);
 }
 
+TEST_CASE("FrameBoxes rejects a frame above max_frames before allocating for it",
+          "[eval][frame_boxes]") {
+  // Frame 2^53 would need 2^53 offsets (64 PiB); the check comes first.
+  CHECK_THROWS_WITH(frame_boxes({{9007199254740992, 1, 0, 0, 1, 1}}),
+                    Catch::Contains("frame 9007199254740992 is above the limit of 16777216"));
+  CHECK_THROWS_AS(frame_boxes({{FrameBoxes::max_frames + 1, 1, 0, 0, 1, 1}}), InvalidArgument);
+  CHECK_THROWS_AS(FrameBoxes({}, FrameBoxes::max_frames + 1), InvalidArgument);
+  FrameBoxes small = frame_boxes({{2, 1, 0, 0, 1, 1}});
+  CHECK_THROWS_AS(small.extend_to(FrameBoxes::max_frames + 1), InvalidArgument);
+  CHECK(small.num_frames() == 2);
+}
+
 TEST_CASE("MotSequence keeps the overlapping pairs of each frame", "[eval][frame_boxes]") {
   const auto seq = agrimot::test::sequence(
       {{1, 1, 0, 0, 10, 10}, {1, 2, 100, 0, 10, 10}, {3, 1, 0, 0, 10, 10}},

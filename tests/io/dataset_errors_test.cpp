@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -96,6 +97,25 @@ TEST_CASE("a missing field is named with its JSON path", "[dataset][errors]") {
   const BrokenFolder f;
   f.edit_json("sequence.json", [](nlohmann::json& j) { j["frames"][1].erase("stamp"); });
   CHECK_THAT(f.read_error(), Contains("sequence.json: frames[1].stamp: missing"));
+}
+
+TEST_CASE("a sequence name that could reach outside an output folder is rejected",
+          "[dataset][errors]") {
+  const BrokenFolder f;
+  for (const std::string& name :
+       std::vector<std::string>{"", "/abs/path", "../../x", "a/b", "..", ".", "a\\b", "tab\there",
+                                std::string(256, 'n')}) {
+    INFO(name);
+    f.edit_json("sequence.json", [&](nlohmann::json& j) { j["name"] = name; });
+    CHECK_THAT(f.read_error(), Contains("sequence.json: name: must"));
+  }
+  // Any other name, spaces and non-ASCII letters included, names a file.
+  for (const std::string& name :
+       std::vector<std::string>{"plant 1", "tomat\u00e9", "...", std::string(255, 'n')}) {
+    INFO(name);
+    f.edit_json("sequence.json", [&](nlohmann::json& j) { j["name"] = name; });
+    CHECK(SequenceFolder(f.dir()).sequence().name == name);
+  }
 }
 
 TEST_CASE("a field of the wrong type is named with its JSON path", "[dataset][errors]") {

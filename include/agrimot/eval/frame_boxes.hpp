@@ -27,14 +27,21 @@ struct TrackedBox {
 /// TrackEval does; within a frame the boxes keep their input order.
 class FrameBoxes {
  public:
+  /// The largest frame number a sequence may have: 2^24 frames, over six days at 30 Hz. The
+  /// frames are stored as an array of offsets, one per frame number (8 bytes each, 128 MiB at
+  /// the limit), so that a file naming a huge frame cannot make it allocate gigabytes.
+  static constexpr std::size_t max_frames = std::size_t{1} << 24;
+
   FrameBoxes() : offsets_(1, 0) {}
 
   /// Groups `boxes` by frame. The sequence has max(num_frames, last frame in `boxes`) frames.
-  /// Throws InvalidArgument for frame 0, a non-finite box, a negative width or height, or an id
-  /// that appears twice in one frame.
+  /// Throws InvalidArgument for frame 0, a frame (or num_frames) above max_frames, a non-finite
+  /// box, a negative width or height, or an id that appears twice in one frame.
   explicit FrameBoxes(const std::vector<TrackedBox>& boxes, std::size_t num_frames = 0) {
+    if (num_frames > max_frames) throw InvalidArgument(frame_limit_message(num_frames));
     for (const TrackedBox& b : boxes) {
       if (b.frame == 0) throw InvalidArgument("FrameBoxes: frames are numbered from 1");
+      if (b.frame > max_frames) throw InvalidArgument(frame_limit_message(b.frame));
       if (!(std::isfinite(b.box.x) && std::isfinite(b.box.y) && std::isfinite(b.box.w) &&
             std::isfinite(b.box.h))) {
         throw InvalidArgument("FrameBoxes: non-finite box in frame " + std::to_string(b.frame));
@@ -66,8 +73,9 @@ class FrameBoxes {
     return original_ids_[static_cast<std::size_t>(index)];
   }
 
-  /// Appends empty frames until the sequence has num_frames frames.
+  /// Appends empty frames until the sequence has num_frames frames (at most max_frames).
   void extend_to(std::size_t num_frames) {
+    if (num_frames > max_frames) throw InvalidArgument(frame_limit_message(num_frames));
     if (num_frames > this->num_frames()) offsets_.resize(num_frames + 1, boxes_.size());
   }
 
@@ -86,6 +94,11 @@ class FrameBoxes {
   }
 
   // Counting sort by frame, stable, so each frame keeps the input order of its boxes.
+  static std::string frame_limit_message(std::size_t frame) {
+    return "FrameBoxes: frame " + std::to_string(frame) + " is above the limit of " +
+           std::to_string(max_frames) + " frames";
+  }
+
   void group_by_frame(const std::vector<TrackedBox>& boxes, std::size_t num_frames) {
     offsets_.assign(num_frames + 1, 0);
     for (const TrackedBox& b : boxes) ++offsets_[b.frame];

@@ -3,7 +3,8 @@
 /// One frame of 3D detections as a JSON object, the input of agrimot-track:
 /// `{"frame": 1, "stamp": 0.0, "detections": [{"mean": [x, y, z], "cov": [9 numbers, row-major],
 ///   "label": 0, "box": [x, y, w, h], "score": 0.9}]}`.
-/// label, box and score are optional (0, zero box, 1).
+/// label, box and score are optional (0, zero box, 1); a box has finite values and a width and
+/// height >= 0, as MOTChallenge files need.
 
 #include <cstdint>
 #include <string>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agrimot/core/error.hpp"
+#include "agrimot/io/detail/box_json.hpp"
 #include "agrimot/io/detail/json_fields.hpp"
 #include "agrimot/track/detection.hpp"
 
@@ -39,11 +41,7 @@ inline Detection3d detection_from_json(const nlohmann::json& j, const std::strin
     require(it->is_number_integer(), path + ".label", "must be an integer");
     d.label = it->get<int>();
   }
-  if (const auto it = j.find("box"); it != j.end()) {
-    double box[4];
-    numbers(*it, 4, path + ".box", box);
-    d.box = {box[0], box[1], box[2], box[3]};
-  }
+  if (const auto it = j.find("box"); it != j.end()) d.box = box_from_json(*it, path + ".box");
   if (const auto it = j.find("score"); it != j.end()) d.score = number(*it, path + ".score");
   return d;
 }

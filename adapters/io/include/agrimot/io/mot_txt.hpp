@@ -182,9 +182,20 @@ inline FrameBoxes tracker_boxes(const std::vector<MotRecord>& records) {
 }
 
 /// Reads a ground-truth file and a tracker file into a sequence ready for evaluation.
+/// Throws ParseError naming the file for what read_mot_txt rejects, and for a frame above
+/// FrameBoxes::max_frames.
 inline MotSequence read_mot_sequence(const std::string& gt_path, const std::string& tracker_path) {
-  return MotSequence(ground_truth_boxes(read_mot_txt(gt_path)),
-                     tracker_boxes(read_mot_txt(tracker_path)));
+  const auto boxes = [](const std::string& path, auto make) {
+    const std::vector<MotRecord> records = read_mot_txt(path);
+    try {
+      return make(records);
+    } catch (const InvalidArgument& e) {
+      throw ParseError(path, 0, e.what());
+    }
+  };
+  FrameBoxes gt = boxes(gt_path, ground_truth_boxes);
+  FrameBoxes tracker = boxes(tracker_path, tracker_boxes);
+  return MotSequence(std::move(gt), std::move(tracker));
 }
 
 }  // namespace agrimot::io

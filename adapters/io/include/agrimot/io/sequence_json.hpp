@@ -139,12 +139,33 @@ inline void frame_from_json(const nlohmann::json& j, const std::string& path, Se
 
 }  // namespace detail
 
+namespace detail {
+
+/// What keeps `name` from naming one file inside a folder, or null: tools name their outputs after
+/// a sequence, so a name must not reach outside the folder they write to.
+inline const char* file_name_problem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name == "." || name == "..") return "must not be . or ..";
+  if (name.size() > 255) return "must be at most 255 bytes long";
+  for (const char c : name) {
+    if (c == '/' || c == '\\') return "must not hold / or \\";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return "must not hold control characters";
+  }
+  return nullptr;
+}
+
+}  // namespace detail
+
 /// Throws InvalidArgument("<JSON path>: <problem>") unless `sequence` is what sequence.json may
-/// hold: a non-empty name; a valid camera; frame indices >= 1 and strictly increasing; finite,
+/// hold: a name that can name a file (not empty, . or .., at most 255 bytes, without /, \ and
+/// control characters); a valid camera; frame indices >= 1 and strictly increasing; finite,
 /// non-decreasing stamps; height steps >= 1 and non-decreasing; every T_rob_cam rigid (see
 /// rotation_tolerance) with last row 0 0 0 1.
 inline void validate_sequence(const Sequence& sequence) {
-  detail::require(!sequence.name.empty(), "name", "must not be empty");
+  if (const char* problem = detail::file_name_problem(sequence.name)) {
+    throw InvalidArgument(std::string("name: ") + problem);
+  }
   try {
     sequence.camera.check();
   } catch (const InvalidArgument& e) {
