@@ -99,11 +99,13 @@ inline sigset_t interrupting_signals() {
 }
 
 /// Makes SIGINT, SIGTERM and SIGHUP remove the pending outputs and exit with status 2, printing
-/// "<tool>: interrupted by <signal>; nothing written". Call first in main, before any thread
-/// starts (threads inherit the blocked signals). Also ignores SIGXFSZ, so that a write beyond the
-/// file-size limit fails with an error the tool reports instead of killing it.
+/// "<tool>: interrupted by <signal>; no output written or replaced". Call first in main, before
+/// any thread starts (threads inherit the blocked signals). Also ignores SIGXFSZ and SIGPIPE, so
+/// that a write beyond the file-size limit, or to a closed pipe, fails with an error the tool
+/// reports instead of killing it silently.
 inline void handle_interruptions(const char* tool) {
   ::signal(SIGXFSZ, SIG_IGN);
+  ::signal(SIGPIPE, SIG_IGN);
   const sigset_t set = interrupting_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   std::thread([tool, set] {

@@ -19,7 +19,8 @@ namespace agrimot_experiment {
 
 /// Runs `argv[0]` (found on the PATH) with `argv` and waits for it; its exit status, or -1 when it
 /// could not be started or was killed. `quiet`: its standard output and error go to /dev/null.
-/// The child starts with the interrupting signals unblocked and at their defaults, and an
+/// The child starts with the interrupting signals unblocked and at their defaults (SIGPIPE and
+/// SIGXFSZ too), and an
 /// interruption of the tool kills it before removing what it was writing into
 /// (pending_outputs.hpp).
 inline int run_program(const std::vector<std::string>& argv, bool quiet) {
@@ -37,7 +38,9 @@ inline int run_program(const std::vector<std::string>& argv, bool quiet) {
   posix_spawnattr_init(&attributes);
   sigset_t none;
   sigemptyset(&none);
-  const sigset_t defaults = agrimot_tools::interrupting_signals();
+  sigset_t defaults = agrimot_tools::interrupting_signals();
+  sigaddset(&defaults, SIGPIPE);  // ignored by the tool (pending_outputs.hpp), not by the child
+  sigaddset(&defaults, SIGXFSZ);
   posix_spawnattr_setsigmask(&attributes, &none);
   posix_spawnattr_setsigdefault(&attributes, &defaults);
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);

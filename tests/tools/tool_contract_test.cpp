@@ -50,22 +50,28 @@ std::string frame_of(int count) {
   return line + "]}\n";
 }
 
-/// A started tool: killed with a signal, then its exit status.
+/// A started tool, waited for or interrupted.
 class Process {
  public:
-  Process(const std::vector<std::string>& args, const fs::path& stderr_file) {
+  /// Starts `args`, its stderr into `stderr_file`, its stdout to `stdout_fd` (-1: this one's).
+  Process(const std::vector<std::string>& args, const fs::path& stderr_file, int stdout_fd = -1) {
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     posix_spawn_file_actions_t files;
     posix_spawn_file_actions_init(&files);
     posix_spawn_file_actions_addopen(&files, 2, stderr_file.c_str(), O_WRONLY | O_CREAT, 0644);
+    if (stdout_fd >= 0) posix_spawn_file_actions_adddup2(&files, stdout_fd, 1);
     REQUIRE(posix_spawn(&pid_, argv[0], &files, nullptr, argv.data(), environ) == 0);
     posix_spawn_file_actions_destroy(&files);
   }
   /// Sends `signal` and waits: the exit status, or -1 when the signal killed it.
   int interrupt(int signal) {
     ::kill(pid_, signal);
+    return wait();
+  }
+  /// Waits for it to end: its exit status, or -1 when a signal killed it.
+  int wait() {
     int status = 0;
     ::waitpid(pid_, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -89,7 +95,8 @@ TEST_CASE("Every tool exits with 2 on a command-line error", "[tools]") {
   }
 }
 
-TEST_CASE("agrimot-track and agrimot-eval: an error writing stdout gives exit 2", "[tools]") {
+TEST_CASE("agrimot-track and agrimot-eval: an error writing stdout gives exit 2, a closed pipe too",
+          "[tools]") {
   ScratchDir dir("tool_contract");
   write_text(dir / "in.ndjson", frame_of(1));
   const auto track =
@@ -103,6 +110,15 @@ TEST_CASE("agrimot-track and agrimot-eval: an error writing stdout gives exit 2"
                                 dir);
   CHECK(eval.exit_code == 2);
   CHECK(eval.error_output == "agrimot-eval: <stdout>: cannot write: No space left on device\n");
+  // A reader that has gone: an error, not a silent death by SIGPIPE. The pipe's read end is
+  // closed before the tool starts.
+  int pipe_ends[2];
+  REQUIRE(::pipe(pipe_ends) == 0);
+  ::close(pipe_ends[0]);
+  Process closed({AGRIMOT_TRACK_EXE, (dir / "in.ndjson").string()}, dir / "err.txt", pipe_ends[1]);
+  ::close(pipe_ends[1]);
+  CHECK(closed.wait() == 2);
+  CHECK(read_text(dir / "err.txt") == "agrimot-track: <stdout>: cannot write: Broken pipe\n");
 }
 
 TEST_CASE("agrimot-track: a full disk gives exit 2 and keeps the old output whole", "[tools]") {
