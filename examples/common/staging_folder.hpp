@@ -52,6 +52,18 @@ class StagingFolder {
   /// The staging folder: write the output's files here.
   const std::filesystem::path& path() const noexcept { return path_; }
 
+  /// `message` with the staging folder's path replaced by the output path: what a user should
+  /// read in an error about a file inside it.
+  std::string as_output(std::string message) const {
+    const std::string staged = path_.string();
+    for (auto at = message.find(staged); !staged.empty() && at != std::string::npos;
+         at = message.find(staged, at)) {
+      message.replace(at, staged.size(), out_.string());
+      at += out_.string().size();
+    }
+    return message;
+  }
+
   /// Puts the staging folder at the output path, in one rename: where a folder is there already
   /// (and `existing` allows), the two are exchanged and the old one is then removed. Throws
   /// agrimot::Error naming the output path when that fails; it then keeps what it held.

@@ -250,9 +250,13 @@ int run(const Options& o) {
   data.viewpoints = o.sim.viewpoints;
   data.detector = o.sim.detector;
   agrimot_tools::StagingFolder staging(out);
-  {
+  try {
     const auto lock = agrimot_tools::PendingOutputs::instance().hold();
     write_results(staging.path(), config, data, results, report);
+  } catch (const agrimot::Error& e) {
+    throw agrimot::Error(staging.as_output(e.what()));
+  } catch (const fs::filesystem_error& e) {
+    throw agrimot::Error(staging.as_output(e.what()));
   }
   const bool figures_ok = !o.figures || make_figures(staging.path(), out);
   check_out(out);  // still free, or results, after the run's minutes

@@ -33,7 +33,7 @@ inline void write_text(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream out(path, std::ios::binary);
   out << text;
-  out.flush();
+  out.close();  // the last buffered bytes are written here, and may fail here
   if (!out) throw agrimot::Error(path.string() + ": cannot write");
 }
 

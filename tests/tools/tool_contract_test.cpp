@@ -245,6 +245,24 @@ TEST_CASE("agrimot-experiment: a quote in --out runs no command", "[tools]") {
         std::string::npos);
 }
 
+TEST_CASE("agrimot-experiment: a full disk keeps the earlier results whole", "[tools]") {
+  ScratchDir dir("tool_contract");
+  const std::string run = std::string(AGRIMOT_EXPERIMENT_EXE) +
+                          " --plants 1 --heights 2 --viewpoints 2 --no-figures --out " +
+                          (dir / "r").string();
+  REQUIRE(run_command("bash", "-c " + shell_word(run + " --seed 1"), dir).exit_code == 0);
+  const std::string before = read_text(dir / "r" / "results.json");
+  // Another seed, under a file-size limit of 4 KiB, which the point-cloud files exceed.
+  const auto r =
+      run_command("bash", "-c " + shell_word("ulimit -f 4; exec " + run + " --seed 2"), dir);
+  CHECK(r.exit_code == 2);
+  // Named as the file of the output folder it was to be, not by the staging folder's name.
+  CHECK(r.error_output.find("\nagrimot-experiment: " + (dir / "r" / "ply").string()) !=
+        std::string::npos);
+  CHECK(read_text(dir / "r" / "results.json") == before);
+  CHECK(names_in(dir.path()) == std::vector<std::string>{"r", "stderr.txt"});
+}
+
 TEST_CASE("agrimot-experiment leaves an unrelated R.partial alone", "[tools]") {
   ScratchDir dir("tool_contract");
   fs::create_directories(dir / "r.partial");

@@ -158,7 +158,7 @@ inline void write_mot_txt(const std::string& path, const std::vector<MotRecord>&
   std::ofstream out(path);
   if (!out) throw Error(path + ": cannot open file for writing");
   write_mot_txt(out, records);
-  out.flush();
+  out.close();  // the last buffered bytes are written here, and may fail here
   if (!out) throw Error(path + ": write failed");
 }
 
