@@ -9,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -54,7 +55,13 @@ inline std::vector<PlantResult> run_plants(std::size_t plants, const SourceFacto
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  for (std::size_t t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no more threads to be had (a process limit): the ones started do the work
+    }
+  }
   work();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors) {

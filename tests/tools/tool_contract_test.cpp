@@ -322,6 +322,22 @@ TEST_CASE("agrimot-experiment: two sequence folders of one name are rejected", "
   CHECK_FALSE(fs::exists(dir / "r"));
 }
 
+TEST_CASE("agrimot-eval: a sequence folder whose name is not UTF-8 gives exit 2, not an abort",
+          "[tools]") {
+  ScratchDir dir("tool_contract");
+  const std::string name = "plant\xff";  // a byte no UTF-8 text holds: JSON cannot name it
+  for (const char* side : {"gt", "tracker"}) {
+    fs::create_directories(dir / side / name);
+    write_text(dir / side / name / (std::string(side) + ".txt"), "1,1,10,10,20,20,1,-1,-1,-1\n");
+  }
+  const auto r = run_command(
+      AGRIMOT_EVAL_EXE,
+      "--gt-dir " + (dir / "gt").string() + " --tracker-dir " + (dir / "tracker").string(), dir);
+  CHECK(r.exit_code == 2);
+  CHECK(r.error_output == "agrimot-eval: " + (dir / "gt" / name).string() +
+                              ": the folder's name is not valid UTF-8\n");
+}
+
 TEST_CASE("agrimot-eval: huge frame numbers cost no memory and change no metric", "[tools]") {
   ScratchDir dir("tool_contract");
   // The same boxes on frames 1, 2, 3 and on frames 1, 10^8, 2^53: frames without boxes add
