@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -136,4 +137,35 @@ TEST_CASE("an OAK-D config's color_int block reads as a pinhole on request", "[l
   CHECK(in.ppx == 1883.66943359375);
   CHECK(in.ppy == 1066.80712890625);
   CHECK(in.model == DistortionModel::none);
+}
+
+TEST_CASE("read_intrinsics_json: nlohmann and stream failures come out as ParseError",
+          "[l515][json]") {
+  const std::string good =
+      R"({"width": 4, "height": 3, "fx": 1, "fy": 1, "ppx": 2, "ppy": 1.5, "cams": [{}]})";
+  const auto error_of_text = [](const std::string& text, const std::string& pointer) {
+    try {
+      agrimot::l515::parse_intrinsics_json(text, "cam.json", pointer);
+    } catch (const ParseError& e) {
+      CHECK(e.file() == "cam.json");
+      return std::string(e.what());
+    }
+    return std::string("no ParseError");
+  };
+  CHECK(agrimot::l515::parse_intrinsics_json(good, "cam.json").ppy == 1.5);
+  // A number beyond double is nlohmann's out_of_range, not its parse_error.
+  CHECK_THAT(error_of_text(R"({"width": 4, "height": 3, "fx": 1e400})", ""),
+             Catch::StartsWith("cam.json: not JSON:") && Catch::Contains("1e400"));
+  // A syntax error names its line.
+  CHECK_THAT(error_of_text("{\n\"width\": 4,\n]", ""), Catch::StartsWith("cam.json:3: not JSON:"));
+  // Array indices out of range, beyond size_t, or "-" (one past the end) name no value.
+  for (const char* pointer : {"/cams/1", "/cams/99999999999999999999", "/cams/-", "/fx/0"}) {
+    CHECK_THAT(error_of_text(good, pointer), Catch::Contains(std::string(pointer) + ": missing"));
+  }
+  // A folder opens as a file on POSIX systems and reads as nothing.
+  const std::string folder = "agrimot_l515_folder.json";
+  std::filesystem::create_directories(folder);
+  CHECK_THROWS_WITH(read_intrinsics_json(folder),
+                    Catch::Contains(folder + ": is a folder, not a JSON file"));
+  std::filesystem::remove(folder);
 }

@@ -4,7 +4,7 @@ agrimot_add_test(agrimot_io_pcd_tests
 
 agrimot_add_test(agrimot_io_dataset_tests
   SOURCES dataset_round_trip_test.cpp dataset_errors_test.cpp dataset_schema_test.cpp
-          mask_rle_test.cpp ply_test.cpp
+          mask_rle_test.cpp ply_test.cpp reader_limits_test.cpp
   LIBS agrimot::io)
 target_compile_definitions(agrimot_io_dataset_tests
   PRIVATE AGRIMOT_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/docs/schema")

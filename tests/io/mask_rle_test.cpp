@@ -59,3 +59,15 @@ TEST_CASE("covering_region rounds a box outward and clips it to the frame", "[ma
   const auto empty = agrimot::io::detail::covering_region({7.0, 1.0, 2.0, 2.0}, 6, 4);
   CHECK(empty.w == 0);
 }
+
+TEST_CASE("mask_region sizes the region mask_from_counts fills", "[mask_rle]") {
+  // A 4 x 3 frame (column-major runs): counts 5, 2, 5 make rows 1..2 of column 1 true; the box
+  // [2, 0, 1, 1] adds column 2, row 0. The smallest region holding both: x 1..2, y 0..2.
+  const std::vector<std::uint32_t> counts = {5, 2, 5};
+  const Boxd box{2, 0, 1, 1};
+  const Box<int> region = agrimot::io::detail::mask_region(4, 3, counts, box);
+  CHECK((region.x == 1 && region.y == 0 && region.w == 2 && region.h == 3));
+  const Box<int> stored = mask_from_counts(4, 3, counts, box).region();
+  CHECK((stored.x == 1 && stored.y == 0 && stored.w == 2 && stored.h == 3));
+  CHECK_THROWS_AS(agrimot::io::detail::mask_region(4, 3, {5, 2, 4}, box), agrimot::InvalidArgument);
+}

@@ -232,3 +232,68 @@ TEST_CASE("an empty cloud reads in every encoding", "[io][pcd]") {
     CHECK(read_pcd(in, "empty.pcd").size() == 0);
   }
 }
+
+TEST_CASE("a 0-point PCD with a colour field reads to an empty cloud in every encoding",
+          "[io][pcd]") {
+  // WIDTH 0 with HEIGHT 3 and the reverse: the cloud keeps its grid, no colours, and writes back.
+  for (const char* grid : {"WIDTH 0\nHEIGHT 3\n", "WIDTH 5\nHEIGHT 0\n"}) {
+    for (const char* format : {"ascii", "binary", "binary_compressed"}) {
+      std::string file = std::string("FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\n") + grid +
+                         "DATA " + format + "\n";
+      if (std::string(format) == "binary_compressed") put(file, 0, 8);
+      std::istringstream in(file);
+      const auto cloud = read_pcd_cloud(in, "empty.pcd");
+      CHECK(cloud.points.size() == 0);
+      CHECK(cloud.points.width() * cloud.points.height() == 0);
+      CHECK(cloud.color == PcdColor::rgb);
+      CHECK(cloud.colors.empty());
+      std::ostringstream out;
+      agrimot::io::write_pcd(out, cloud);
+      std::istringstream back(out.str());
+      CHECK(read_pcd_cloud(back, "back.pcd").points.size() == 0);
+    }
+  }
+}
+
+TEST_CASE("a binary_compressed PCD declaring a 4 GB cloud is a ParseError before decoding",
+          "[io][pcd]") {
+  // 49 MB of LZF claimed to expand to 4 GB (2^28 points of x y z rgb): rejected on the header's
+  // WIDTH x HEIGHT, with a few bytes of data present.
+  std::string file =
+      "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nWIDTH 16384\nHEIGHT 16384\n"
+      "DATA binary_compressed\n";
+  put(file, 49000000, 4);
+  put(file, 0xFFFFFFFF, 4);
+  file += std::string(64, '\0');
+  std::istringstream in(file);
+  try {
+    read_pcd(in, "huge.pcd");
+    FAIL("no exception");
+  } catch (const ParseError& e) {
+    CHECK(e.line() == 4);  // the WIDTH line
+    CHECK_THAT(e.what(), Catch::Contains("huge.pcd:4: WIDTH x HEIGHT = 268435456 points exceed") &&
+                             Catch::Contains("Limits::max_cloud_points"));
+  }
+}
+
+TEST_CASE("a PCD whose point data exceeds Limits::max_pcd_data_bytes is a ParseError",
+          "[io][pcd]") {
+  // Within the point limit (8192 x 8192 = 2^26 points), but 20 bytes a point are 1.25 GiB; and a
+  // single point whose padding field has COUNT 2^31 - 1.
+  const auto error_of = [](const std::string& header) {
+    std::istringstream in(header + "DATA binary\n");
+    try {
+      read_pcd(in, "big.pcd");
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("FIELDS x y z pad\nSIZE 4 4 4 1\nTYPE F F F U\nCOUNT 1 1 1 8\n"
+                      "WIDTH 8192\nHEIGHT 8192\n"),
+             Catch::Contains("big.pcd:5: WIDTH x HEIGHT = 67108864 points of 20 bytes exceed") &&
+                 Catch::Contains("Limits::max_pcd_data_bytes"));
+  CHECK_THAT(error_of("FIELDS x y z pad\nSIZE 4 4 4 1\nTYPE F F F U\nCOUNT 1 1 1 2147483647\n"
+                      "WIDTH 1\nHEIGHT 1\n"),
+             Catch::Contains("points of 2147483659 bytes exceed"));
+}

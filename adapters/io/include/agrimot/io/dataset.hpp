@@ -99,16 +99,12 @@ class SequenceFolder : public SequenceSource {
     record.cloud = read_cloud(f, detail::join_path(dir_, files.cloud));
 
     const std::string detections_file = detail::join_path(dir_, files.detections);
-    ImageDetections detections = parse_image_detections_json(
-        read_frame_file(f, detections_file, "detections"), detections_file);
-    check_frame(f, detections.frame, detections_file);
     const PinholeCamera& c = description_.sequence.camera;
-    if (detections.image_height != c.height || detections.image_width != c.width) {
-      throw ParseError(detections_file, 0,
-                       "image_size: is " + std::to_string(detections.image_height) + " x " +
-                           std::to_string(detections.image_width) + " (h x w), the camera's " +
-                           std::to_string(c.height) + " x " + std::to_string(c.width));
-    }
+    // The camera's size is checked before the masks are decoded.
+    ImageDetections detections =
+        parse_image_detections_json(read_frame_file(f, detections_file, "detections"),
+                                    detections_file, ImageSize{c.height, c.width});
+    check_frame(f, detections.frame, detections_file);
     record.detections = std::move(detections.detections);
 
     if (description_.labelled) {

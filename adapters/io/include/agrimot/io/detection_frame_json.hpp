@@ -31,31 +31,30 @@ namespace detail {
 inline Detection3d detection_from_json(const nlohmann::json& j, const std::string& path) {
   require(j.is_object(), path, "must be an object");
   Detection3d d;
-  numbers(field(j, "mean", path), 3, path + ".mean", d.position.mean.data());
+  finite_numbers(field(j, "mean", path), 3, path + ".mean", d.position.mean.data());
   double cov[9];
-  numbers(field(j, "cov", path), 9, path + ".cov", cov);
+  finite_numbers(field(j, "cov", path), 9, path + ".cov", cov);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) d.position.cov(r, c) = cov[3 * r + c];
   }
   if (const auto it = j.find("label"); it != j.end()) {
-    require(it->is_number_integer(), path + ".label", "must be an integer");
-    d.label = it->get<int>();
+    d.label = integer<int>(*it, path + ".label");
   }
   if (const auto it = j.find("box"); it != j.end()) d.box = box_from_json(*it, path + ".box");
-  if (const auto it = j.find("score"); it != j.end()) d.score = number(*it, path + ".score");
+  if (const auto it = j.find("score"); it != j.end()) d.score = finite_number(*it, path + ".score");
   return d;
 }
 
 }  // namespace detail
 
-/// Parses one frame; throws InvalidArgument naming the offending field (e.g. `detections[2].cov`).
+/// Parses one frame; throws InvalidArgument naming the offending field (e.g. `detections[2].cov`):
+/// one missing or of the wrong type, a number that is not finite (text cannot hold one, a JSON
+/// value built in memory can), an integer out of the range of its type (a label beyond int).
 inline DetectionFrame detection_frame_from_json(const nlohmann::json& j) {
   detail::require(j.is_object(), "frame", "must be a JSON object");
   DetectionFrame out;
-  const auto& frame = detail::field(j, "frame", "");
-  detail::require(frame.is_number_integer(), "frame", "must be an integer");
-  out.frame = frame.get<std::int64_t>();
-  out.stamp = detail::number(detail::field(j, "stamp", ""), "stamp");
+  out.frame = detail::integer<std::int64_t>(detail::field(j, "frame", ""), "frame");
+  out.stamp = detail::finite_number(detail::field(j, "stamp", ""), "stamp");
   const auto& detections = detail::field(j, "detections", "");
   detail::require(detections.is_array(), "detections", "must be an array");
   out.detections.reserve(detections.size());

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "agrimot/io/detail/json_fields.hpp"
 #include "agrimot/io/detail/json_file.hpp"
 #include "agrimot/io/detail/mask_rle.hpp"
+#include "agrimot/io/limits.hpp"
 #include "agrimot/perception/coco_rle.hpp"
 #include "agrimot/perception/detection2d.hpp"
 #include "agrimot/perception/mask.hpp"
@@ -38,12 +40,17 @@ struct ImageDetections {
 
 namespace detail {
 
-/// [h, w] of an image or mask, each >= 1.
+/// [h, w] of an image or mask, each >= 1, of at most Limits::max_image_pixels pixels.
 inline void size_from_json(const nlohmann::json& j, const std::string& path, int& height,
                            int& width) {
   require(j.is_array() && j.size() == 2, path, "must be [height, width]");
   height = integer<int>(j[0], element_path(path, 0), 1);
   width = integer<int>(j[1], element_path(path, 1), 1);
+  const std::size_t pixels = static_cast<std::size_t>(height) * static_cast<std::size_t>(width);
+  require(pixels <= Limits::max_image_pixels, path,
+          std::to_string(height) + " x " + std::to_string(width) + " = " + std::to_string(pixels) +
+              " pixels exceed the reader's limit of " + std::to_string(Limits::max_image_pixels) +
+              " (agrimot::io::Limits::max_image_pixels)");
 }
 
 inline std::vector<std::uint32_t> rle_counts_from_json(const nlohmann::json& j,
@@ -65,10 +72,19 @@ inline std::vector<std::uint32_t> rle_counts_from_json(const nlohmann::json& j,
   return counts;
 }
 
-inline Detection2d image_detection_from_json(const nlohmann::json& j, const std::string& path,
-                                             int image_height, int image_width) {
+/// A detection read but for its mask, and what its mask decodes from.
+struct PendingDetection {
+  Detection2d detection;
+  std::vector<std::uint32_t> counts;
+  std::string counts_path;
+  Box<int> region;  ///< mask_region of the counts
+};
+
+inline PendingDetection image_detection_from_json(const nlohmann::json& j, const std::string& path,
+                                                  int image_height, int image_width) {
   object(j, path);
-  Detection2d d;
+  PendingDetection p;
+  Detection2d& d = p.detection;
   d.box = box_from_json(field(j, "box", path), member_path(path, "box"));
   d.score = finite_number(field(j, "score", path), member_path(path, "score"));
   d.label = integer<int>(field(j, "label", path), member_path(path, "label"));
@@ -82,41 +98,74 @@ inline Detection2d image_detection_from_json(const nlohmann::json& j, const std:
           "the mask is " + std::to_string(height) + " x " + std::to_string(width) +
               " (h x w), the image_size " + std::to_string(image_height) + " x " +
               std::to_string(image_width));
-  const std::string counts_path = member_path(mask_path, "counts");
-  const auto counts = rle_counts_from_json(field(mask, "counts", mask_path), counts_path);
+  p.counts_path = member_path(mask_path, "counts");
+  p.counts = rle_counts_from_json(field(mask, "counts", mask_path), p.counts_path);
   try {
-    d.mask = mask_from_counts(height, width, counts, d.box);
+    p.region = mask_region(height, width, p.counts, d.box);
   } catch (const InvalidArgument& e) {
-    throw InvalidArgument(counts_path + ": " + e.what());
+    throw InvalidArgument(p.counts_path + ": " + e.what());
   }
-  return d;
+  return p;
 }
 
 }  // namespace detail
 
+/// The height × width a detections file's image must have, where the caller knows it (a camera's).
+struct ImageSize {
+  int height = 0;
+  int width = 0;
+};
+
 /// The detections in a parsed detections file; throws InvalidArgument naming the JSON path of the
 /// first field that is missing, of the wrong type or out of range (a box of negative size, a mask
-/// whose size differs from image_size or whose counts do not cover it exactly).
-inline ImageDetections image_detections_from_json(const nlohmann::json& j) {
+/// whose size differs from image_size or whose counts do not cover it exactly, an image_size
+/// beyond Limits::max_image_pixels or other than `expected` where given, masks that need more
+/// than Limits::max_mask_pixels together). Sizes are checked before any mask is decoded.
+inline ImageDetections image_detections_from_json(const nlohmann::json& j,
+                                                  const std::optional<ImageSize>& expected = {}) {
   detail::object(j, "");
   ImageDetections out;
   out.frame = detail::integer<std::int64_t>(detail::field(j, "frame", ""), "frame", 1);
   detail::size_from_json(detail::field(j, "image_size", ""), "image_size", out.image_height,
                          out.image_width);
+  if (expected) {
+    detail::require(out.image_height == expected->height && out.image_width == expected->width,
+                    "image_size",
+                    "is " + std::to_string(out.image_height) + " x " +
+                        std::to_string(out.image_width) + " (h x w), the camera's " +
+                        std::to_string(expected->height) + " x " + std::to_string(expected->width));
+  }
   const auto& list = detail::array(detail::field(j, "detections", ""), "detections");
-  out.detections.reserve(list.size());
+  // Every detection is read and its mask's region sized before any mask is decoded.
+  std::vector<detail::PendingDetection> pending;
+  pending.reserve(list.size());
+  std::size_t mask_pixels = 0;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    out.detections.push_back(detail::image_detection_from_json(
+    pending.push_back(detail::image_detection_from_json(
         list[i], detail::element_path("detections", i), out.image_height, out.image_width));
+    const Box<int>& r = pending.back().region;
+    mask_pixels += static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h);
+    detail::require(mask_pixels <= Limits::max_mask_pixels, pending.back().counts_path,
+                    "the masks up to this one are stored for " + std::to_string(mask_pixels) +
+                        " pixels, beyond the reader's limit of " +
+                        std::to_string(Limits::max_mask_pixels) +
+                        " for one file (agrimot::io::Limits::max_mask_pixels)");
+  }
+  out.detections.reserve(pending.size());
+  for (detail::PendingDetection& p : pending) {
+    p.detection.mask =
+        detail::mask_from_counts(out.image_height, out.image_width, p.counts, p.detection.box);
+    out.detections.push_back(std::move(p.detection));
   }
   return out;
 }
 
-/// Parses the text of a detections file; `file` names it in errors (ParseError).
-inline ImageDetections parse_image_detections_json(const std::string& text,
-                                                   const std::string& file) {
+/// Parses the text of a detections file; `file` names it in errors (ParseError). `expected`: see
+/// image_detections_from_json.
+inline ImageDetections parse_image_detections_json(const std::string& text, const std::string& file,
+                                                   const std::optional<ImageSize>& expected = {}) {
   const nlohmann::json j = detail::parse_json_text(text, file);
-  return detail::parse_in_file(file, [&] { return image_detections_from_json(j); });
+  return detail::parse_in_file(file, [&] { return image_detections_from_json(j, expected); });
 }
 
 /// The detections file of frame `frame`, whose image is image_height × image_width. Throws

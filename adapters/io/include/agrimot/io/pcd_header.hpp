@@ -17,6 +17,7 @@
 
 #include "agrimot/core/error.hpp"
 #include "agrimot/io/detail/number_text.hpp"
+#include "agrimot/io/limits.hpp"
 
 namespace agrimot::io {
 
@@ -245,9 +246,21 @@ inline ParsedPcdHeader parse_pcd_header(std::istream& in, const std::string& nam
     fail_at(points_line, "POINTS " + std::to_string(points) +
                              " differs from WIDTH x HEIGHT = " + std::to_string(h.points()));
   }
-  const std::size_t max_bytes = std::numeric_limits<std::size_t>::max() / 2;
-  if (h.point_bytes() != 0 && h.points() > max_bytes / h.point_bytes()) {
-    fail_at(width_line, "WIDTH x HEIGHT x point size overflows");
+  // Checked before any reader allocates for them; the product cannot overflow, as each factor is
+  // within its limit first.
+  if (h.points() > Limits::max_cloud_points) {
+    fail_at(width_line, "WIDTH x HEIGHT = " + std::to_string(h.points()) +
+                            " points exceed the reader's limit of " +
+                            std::to_string(Limits::max_cloud_points) +
+                            " (agrimot::io::Limits::max_cloud_points)");
+  }
+  if (h.point_bytes() > Limits::max_pcd_data_bytes ||
+      h.points() * h.point_bytes() > Limits::max_pcd_data_bytes) {
+    fail_at(width_line, "WIDTH x HEIGHT = " + std::to_string(h.points()) + " points of " +
+                            std::to_string(h.point_bytes()) +
+                            " bytes exceed the reader's limit of " +
+                            std::to_string(Limits::max_pcd_data_bytes) +
+                            " bytes of point data (agrimot::io::Limits::max_pcd_data_bytes)");
   }
   return parsed;
 }

@@ -22,6 +22,7 @@
 #include "agrimot/io/detail/json_fields.hpp"
 #include "agrimot/io/detail/json_file.hpp"
 #include "agrimot/io/detail/number_text.hpp"
+#include "agrimot/io/limits.hpp"
 
 namespace agrimot::io {
 
@@ -94,6 +95,14 @@ inline PinholeCamera camera_from_json(const nlohmann::json& j, const std::string
   PinholeCamera camera;
   camera.width = integer<int>(field(j, "width", path), member_path(path, "width"), 1);
   camera.height = integer<int>(field(j, "height", path), member_path(path, "height"), 1);
+  // The frames' clouds and images are this size: a limit on it bounds what a frame allocates.
+  const std::size_t pixels =
+      static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+  require(pixels <= Limits::max_image_pixels, path,
+          std::to_string(camera.width) + " x " + std::to_string(camera.height) + " = " +
+              std::to_string(pixels) + " pixels exceed the reader's limit of " +
+              std::to_string(Limits::max_image_pixels) +
+              " (agrimot::io::Limits::max_image_pixels)");
   camera.fx = finite_number(field(j, "fx", path), member_path(path, "fx"));
   camera.fy = finite_number(field(j, "fy", path), member_path(path, "fy"));
   camera.cx = finite_number(field(j, "cx", path), member_path(path, "cx"));

@@ -17,9 +17,12 @@
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -180,26 +183,56 @@ inline nlohmann::json intrinsics_to_json(const Intrinsics& in) {
           {"depth_scale", in.depth_scale}};
 }
 
-/// Reads the intrinsics at JSON pointer `pointer` ("" for the whole document, "/color_int" for
-/// an OAK config's colour camera) of the JSON file at `path`.
-inline Intrinsics read_intrinsics_json(const std::string& path, const std::string& pointer = "",
-                                       ForeignDistortion foreign = ForeignDistortion::reject) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, 0, "cannot open the file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(path, 0, std::string("not JSON: ") + e.what());
-  }
+/// Parses the intrinsics at JSON pointer `pointer` ("" for the whole document, "/color_int" for
+/// an OAK config's colour camera) of the JSON text `text`; `source` names it in errors. Throws
+/// ParseError naming `source` for text that is not JSON (with its line; a number beyond the range
+/// of double is an error too), a pointer that names no value in it and, as intrinsics_from_json,
+/// for a bad field; InvalidArgument when `pointer` is not a JSON pointer.
+inline Intrinsics parse_intrinsics_json(const std::string& text, const std::string& source,
+                                        const std::string& pointer = "",
+                                        ForeignDistortion foreign = ForeignDistortion::reject) {
   nlohmann::json::json_pointer at;
   try {
     at = nlohmann::json::json_pointer(pointer);
   } catch (const nlohmann::json::exception&) {
-    throw InvalidArgument("read_intrinsics_json: '" + pointer + "' is not a JSON pointer");
+    throw InvalidArgument("parse_intrinsics_json: '" + pointer + "' is not a JSON pointer");
   }
-  if (!doc.contains(at)) throw ParseError(path, 0, pointer + ": missing");
-  return intrinsics_from_json(doc.at(at), path, pointer, foreign);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto end = static_cast<std::ptrdiff_t>(std::min<std::size_t>(e.byte, text.size()));
+    const auto line = std::count(text.begin(), text.begin() + end, '\n') + 1;
+    throw ParseError(source, static_cast<std::size_t>(line), std::string("not JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // out_of_range: a number literal beyond double (1e400), which nlohmann reports apart from
+    // syntax errors.
+    throw ParseError(source, 0, std::string("not JSON: ") + e.what());
+  }
+  const nlohmann::json* value = nullptr;
+  try {
+    if (doc.contains(at)) value = &doc.at(at);
+  } catch (const nlohmann::json::exception&) {
+    // An array index out of the range of size_t ("/cams/99999999999999999999") names no value.
+  }
+  if (value == nullptr) throw ParseError(source, 0, pointer + ": missing");
+  return intrinsics_from_json(*value, source, pointer, foreign);
+}
+
+/// Reads the intrinsics at JSON pointer `pointer` of the JSON file at `path`; see
+/// parse_intrinsics_json. A file that cannot be opened or read (a folder) is a ParseError too.
+inline Intrinsics read_intrinsics_json(const std::string& path, const std::string& pointer = "",
+                                       ForeignDistortion foreign = ForeignDistortion::reject) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ParseError(path, 0, "is a folder, not a JSON file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path, 0, "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ParseError(path, 0, "read error");
+  return parse_intrinsics_json(std::move(text).str(), path, pointer, foreign);
 }
 
 /// Writes `in` to `path` as intrinsics_to_json lays it out.

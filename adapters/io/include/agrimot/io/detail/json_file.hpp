@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -18,8 +20,11 @@
 
 namespace agrimot::io::detail {
 
-/// The bytes of the file at `path`; ParseError(path, 0, ...) when it cannot be opened or read.
+/// The bytes of the file at `path`; ParseError(path, 0, ...) when it cannot be opened or read (a
+/// folder opens as a file on POSIX systems and reads as empty: rejected by name).
 inline std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ParseError(path, 0, "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, "cannot open the file");
   std::ostringstream text;

@@ -58,12 +58,12 @@ inline Box<int> covering_region(const Boxd& box, int frame_height, int frame_wid
   return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
-/// The mask of a height × width frame that COCO counts encode, stored for the smallest region
-/// holding both its true pixels and the pixels under `box` (the detection's box: lift() reads a
-/// detection's mask inside it). Throws InvalidArgument when the counts do not add up to
-/// height · width.
-inline Mask mask_from_counts(int height, int width, const std::vector<std::uint32_t>& counts,
-                             const Boxd& box) {
+/// The region mask_from_counts stores the mask of a height × width frame that COCO counts encode
+/// for: the smallest one holding both its true pixels and the pixels under `box` (the detection's
+/// box: lift() reads a detection's mask inside it). Walks the runs, allocates nothing. Throws
+/// InvalidArgument when the counts do not add up to height · width.
+inline Box<int> mask_region(int height, int width, const std::vector<std::uint32_t>& counts,
+                            const Boxd& box) {
   const auto h = static_cast<std::uint64_t>(height);
   const std::uint64_t total = h * static_cast<std::uint64_t>(width);
   std::uint64_t sum = 0;
@@ -73,7 +73,7 @@ inline Mask mask_from_counts(int height, int width, const std::vector<std::uint3
                           std::to_string(height) + " x " + std::to_string(width) + " mask has " +
                           std::to_string(total));
   }
-  Box<int> region = covering_region(box, height, width);
+  const Box<int> region = covering_region(box, height, width);
   int col0 = region.w > 0 && region.h > 0 ? region.x : width;
   int row0 = region.w > 0 && region.h > 0 ? region.y : height;
   int col1 = region.w > 0 && region.h > 0 ? region.x + region.w : 0;
@@ -90,11 +90,19 @@ inline Mask mask_from_counts(int height, int width, const std::vector<std::uint3
     row0 = std::min(row0, first_col == last_col ? static_cast<int>(at % h) : 0);
     row1 = std::max(row1, first_col == last_col ? static_cast<int>(last % h) + 1 : height);
   }
-  region = col1 > col0 && row1 > row0 ? Box<int>{col0, row0, col1 - col0, row1 - row0}
-                                      : Box<int>{0, 0, 0, 0};
+  return col1 > col0 && row1 > row0 ? Box<int>{col0, row0, col1 - col0, row1 - row0}
+                                    : Box<int>{0, 0, 0, 0};
+}
+
+/// The mask of a height × width frame that COCO counts encode, stored for mask_region(height,
+/// width, counts, box). Throws InvalidArgument as mask_region does.
+inline Mask mask_from_counts(int height, int width, const std::vector<std::uint32_t>& counts,
+                             const Boxd& box) {
+  const Box<int> region = mask_region(height, width, counts, box);
+  const auto h = static_cast<std::uint64_t>(height);
   std::vector<std::uint8_t> pixels(
       static_cast<std::size_t>(region.w) * static_cast<std::size_t>(region.h), 0);
-  at = 0;
+  std::uint64_t at = 0;
   for (std::size_t i = 0; i < counts.size(); at += counts[i], ++i) {
     if (i % 2 == 0) continue;
     for (std::uint64_t k = at; k < at + counts[i]; ++k) {
