@@ -16,6 +16,7 @@
 #include "agrimot/io/image_detections_json.hpp"
 #include "agrimot/io/limits.hpp"
 #include "agrimot/io/sequence_json.hpp"
+#include "small_sequence.hpp"
 
 using agrimot::ParseError;
 using agrimot::io::Limits;
@@ -156,4 +157,14 @@ TEST_CASE("a folder where sequence.json should be is a ParseError naming it", "[
   std::filesystem::create_directories(file);
   CHECK_THAT(parse_error_of([&] { agrimot::io::SequenceFolder folder(scratch.path().string()); }),
              Contains(file + ": is a folder, not a file"));
+}
+
+TEST_CASE("SequenceFolder::files(k) out of range is InvalidArgument, not std::out_of_range",
+          "[io][limits]") {
+  const agrimot::test::ScratchDir scratch("agrimot_reader_limits_files");
+  const std::string dir = (scratch / "s").string();
+  agrimot::io::write_sequence_folder(dir, agrimot::test::SmallSequence());
+  const agrimot::io::SequenceFolder folder(dir);
+  CHECK(folder.files(2).cloud == "clouds/000005.pcd");  // SmallSequence's frames are 1, 2, 5
+  CHECK_THROWS_AS(folder.files(3), agrimot::InvalidArgument);
 }

@@ -121,8 +121,15 @@ class SequenceFolder : public SequenceSource {
   const std::string& dir() const noexcept { return dir_; }
   /// Whether the frames have ground truth.
   bool labelled() const noexcept { return description_.labelled; }
-  /// Frame k's files, relative to dir().
-  const FrameFiles& files(std::size_t k) const { return description_.files.at(k); }
+  /// Frame k's files, relative to dir(); InvalidArgument for k out of range, as frame(k).
+  const FrameFiles& files(std::size_t k) const {
+    if (k >= description_.files.size()) {
+      throw InvalidArgument("SequenceFolder::files: k = " + std::to_string(k) +
+                            " is out of range for " + std::to_string(description_.files.size()) +
+                            " frames of " + dir_);
+    }
+    return description_.files[k];
+  }
 
  private:
   static std::string read_frame_file(const SequenceFrame& f, const std::string& file,
