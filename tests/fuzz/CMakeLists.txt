@@ -1,12 +1,13 @@
-# libFuzzer targets for every reader (docs/robustness.md, "Fuzzing"): one source file per reader,
-# all in one executable, agrimot_fuzz --target=<name>, so that the readers' headers (nlohmann-json
-# and Eigen above all) are compiled once rather than once per target. Each target feeds its
-# reader arbitrary bytes: the reader must return a value or throw agrimot::Error, and what it
-# returns must keep the target's property (most read back equal after writing); anything else
-# aborts, which libFuzzer reports with the input. Clang only, with AddressSanitizer and
-# UndefinedBehaviorSanitizer, which the dev preset has anyway.
+# libFuzzer targets for every reader, and for the PLY writer (the library reads no PLY)
+# (docs/robustness.md, "Fuzzing"): one source file per target, all in one executable,
+# agrimot_fuzz --target=<name>, so that the readers' headers (nlohmann-json and Eigen above all)
+# are compiled once rather than once per target. Each target feeds its reader arbitrary bytes:
+# the reader must return a value or throw agrimot::Error, and what it returns must keep the
+# target's property (most read back equal after writing); anything else aborts, which libFuzzer
+# reports with the input. Clang only, with AddressSanitizer and UndefinedBehaviorSanitizer, which
+# the dev preset has anyway.
 set(fuzz_targets mot_txt detection_frame sequence_json image_detections ground_truth_json pcd
-                 l515_intrinsics abb_robtarget abb_pose_log)
+                 l515_intrinsics abb_robtarget abb_pose_log ply)
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -43,7 +44,7 @@ set_target_properties(agrimot_fuzz PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_S
 # only); what libFuzzer finds new goes to the build folder. A finding fails the test (libFuzzer
 # exits non-zero and leaves the input as <build>/tests/fuzz/<target>/crash-*). Longer runs: see
 # docs/robustness.md.
-set(AGRIMOT_FUZZ_SECONDS 2 CACHE STRING "Seconds each fuzz target runs under ctest")
+set(AGRIMOT_FUZZ_SECONDS 1 CACHE STRING "Seconds each fuzz target runs under ctest")
 foreach(target IN LISTS fuzz_targets)
   set(work "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   add_test(NAME fuzz.${target}

@@ -26,6 +26,7 @@ constexpr Named kTargets[] = {
     {"l515_intrinsics", agrimot::fuzz::l515_intrinsics},
     {"abb_robtarget", agrimot::fuzz::abb_robtarget},
     {"abb_pose_log", agrimot::fuzz::abb_pose_log},
+    {"ply", agrimot::fuzz::ply},
 };
 
 agrimot::fuzz::Target selected = nullptr;

@@ -19,5 +19,6 @@ void pcd(const std::uint8_t* data, std::size_t size);
 void l515_intrinsics(const std::uint8_t* data, std::size_t size);
 void abb_robtarget(const std::uint8_t* data, std::size_t size);
 void abb_pose_log(const std::uint8_t* data, std::size_t size);
+void ply(const std::uint8_t* data, std::size_t size);
 
 }  // namespace agrimot::fuzz
