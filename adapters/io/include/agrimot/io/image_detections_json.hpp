@@ -74,10 +74,10 @@ inline std::vector<std::uint32_t> rle_counts_from_json(const nlohmann::json& j,
 
 /// A detection read but for its mask, and what its mask decodes from.
 struct PendingDetection {
-  Detection2d detection;
-  std::vector<std::uint32_t> counts;
-  std::string counts_path;
-  Box<int> region;  ///< mask_region of the counts
+  Detection2d detection;              ///< everything but the mask
+  std::vector<std::uint32_t> counts;  ///< the mask's COCO run lengths
+  std::string counts_path;            ///< their JSON path, for errors
+  Box<int> region;                    ///< mask_region of the counts: what the mask will store
 };
 
 inline PendingDetection image_detection_from_json(const nlohmann::json& j, const std::string& path,
@@ -112,8 +112,8 @@ inline PendingDetection image_detection_from_json(const nlohmann::json& j, const
 
 /// The height × width a detections file's image must have, where the caller knows it (a camera's).
 struct ImageSize {
-  int height = 0;
-  int width = 0;
+  int height = 0;  ///< pixels
+  int width = 0;   ///< pixels
 };
 
 /// The detections in a parsed detections file; throws InvalidArgument naming the JSON path of the
