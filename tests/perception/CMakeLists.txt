@@ -6,5 +6,6 @@ agrimot_add_test(agrimot_perception_tests
     roi_test.cpp
     sensor_model_test.cpp
     sphere_fit_reference_test.cpp
+    sphere_fit_scale_test.cpp
     sphere_fit_test.cpp
   OPTIMIZED)

@@ -29,6 +29,9 @@ enum class SphereFitStatus : std::uint8_t {
   collinear,       ///< the points coincide or lie on one line: no unique sphere
   coplanar,        ///< the points lie on one plane (a circle): no unique sphere
   no_consensus,    ///< RANSAC found no sphere within the radius bounds with 4 or more inliers
+  /// The sphere or its centre covariance is beyond the range of the scalar (double: points
+  /// about 1e150 or more from the origin, whose covariance in m² exceeds 1e308).
+  out_of_range,
 };
 
 /// What the geometric refinement minimizes.
@@ -454,6 +457,25 @@ std::vector<std::size_t> ransac_sphere_inliers(const std::vector<Eigen::Matrix<S
   return best;
 }
 
+/// The power of two fit_sphere scales points by, so that no square or sum of squares in the fit
+/// overflows or underflows: 0 (the points as they are, the fit unchanged) when `largest`, their
+/// largest coordinate magnitude, is 0 or within [2^(min_exponent / 4), 2^(max_exponent / 4)]
+/// (double: about 1.7e-77 to 1.2e77 m); else the exponent that brings `largest` to [1/2, 1).
+template <class Scalar>
+int sphere_scale_exponent(Scalar largest) {
+  using Limits = std::numeric_limits<Scalar>;
+  const Scalar high = std::ldexp(Scalar(1), Limits::max_exponent / 4);
+  const Scalar low = std::ldexp(Scalar(1), Limits::min_exponent / 4);
+  if (largest == 0 || (largest >= low && largest <= high)) return 0;
+  int exponent = 0;
+  std::frexp(largest, &exponent);
+  return exponent;
+}
+
+template <class Scalar>
+BasicSphereFit<Scalar> fit_scaled_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                         const SphereFitOptions& options, int exponent);
+
 template <class Scalar>
 void check_sphere_fit_input(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
                             const SphereFitOptions& o) {
@@ -491,12 +513,22 @@ void check_sphere_fit_input(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
 /// then the fit on its inliers, re-selecting the inliers of the refined sphere until they settle.
 /// Computed in the points' scalar (double, or float); a braced list of points is double.
 /// Throws InvalidArgument on a non-finite point or invalid options.
+///
+/// Points far from the origin or very close to it (double: beyond about 1e77 or below 1e-77 in
+/// some coordinate) are fitted scaled by a power of two, which is exact, so that their squares
+/// neither overflow nor underflow; a sphere or covariance the scalar cannot hold then gives
+/// out_of_range. An ok() fit has finite centre, radius, rms and covariance.
 template <class Scalar = double>
 BasicSphereFit<Scalar> fit_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
                                   const SphereFitOptions& options = {}) {
   static_assert(std::is_floating_point<Scalar>::value, "fit_sphere: points of float or double");
   constexpr int max_reselections = 5;
   detail::check_sphere_fit_input(pts, options);
+  Scalar largest = 0;
+  for (const auto& p : pts) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  if (const int exponent = detail::sphere_scale_exponent(largest); exponent != 0) {
+    return detail::fit_scaled_sphere(pts, options, exponent);
+  }
   std::vector<std::size_t> idx(pts.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   BasicSphereFit<Scalar> fit;
@@ -553,4 +585,40 @@ BasicSphereFit<Scalar> fit_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>
   }
 }
 
+namespace detail {
+
+/// fit_sphere of the points scaled by 2^-exponent, the lengths of the result and of the options
+/// scaled to match.
+template <class Scalar>
+BasicSphereFit<Scalar> fit_scaled_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
+                                         const SphereFitOptions& options, int exponent) {
+  std::vector<Eigen::Matrix<Scalar, 3, 1>> scaled(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    scaled[i] = pts[i].unaryExpr([exponent](Scalar x) { return std::ldexp(x, -exponent); });
+  }
+  SphereFitOptions o = options;
+  o.inlier_threshold = std::ldexp(options.inlier_threshold, -exponent);
+  o.min_radius = std::ldexp(options.min_radius, -exponent);
+  o.max_radius = std::ldexp(options.max_radius, -exponent);
+  BasicSphereFit<Scalar> fit = fit_sphere(scaled, o);
+  const auto unscale = [](Scalar x, int e) { return std::ldexp(x, e); };
+  fit.center = fit.center.unaryExpr([&](Scalar x) { return unscale(x, exponent); });
+  fit.radius = unscale(fit.radius, exponent);
+  fit.rms = unscale(fit.rms, exponent);
+  fit.center_cov = fit.center_cov.unaryExpr([&](Scalar x) { return unscale(x, 2 * exponent); });
+  if (fit.ok() && !(fit.center.allFinite() && std::isfinite(fit.radius) && std::isfinite(fit.rms) &&
+                    fit.center_cov.allFinite())) {
+    fit.status = SphereFitStatus::out_of_range;
+    std::vector<std::size_t> all(pts.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    fit.center = mean_of(scaled, all).unaryExpr([&](Scalar x) { return unscale(x, exponent); });
+    fit.radius = 0;
+    fit.rms = 0;
+    fit.center_cov.setZero();
+    fit.inliers.clear();
+  }
+  return fit;
+}
+
+}  // namespace detail
 }  // namespace agrimot
