@@ -9,6 +9,7 @@ agrimot_add_test(agrimot_track_tests
     lifecycle_test.cpp
     memory_test.cpp
     motion_test.cpp
+    pair_limit_test.cpp
     probe_columns_test.cpp
     spatial_index_test.cpp
     user_model_test.cpp

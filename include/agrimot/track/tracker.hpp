@@ -50,6 +50,7 @@ inline void check_config(const TrackerConfig& c) {
     fail("recovery_gate must be 0 (off) or finite and >= gate");
   }
   if (!(std::isfinite(c.index_cell) && c.index_cell > 0)) fail("index_cell must be finite and > 0");
+  if (c.max_pairs_per_frame < 1) fail("max_pairs_per_frame must be >= 1");
 }
 
 }  // namespace detail
@@ -250,7 +251,7 @@ class Tracker {
   /// handed to the assignment; each track with a candidate becomes one of its rows.
   void collect_candidates(const std::vector<DetectionType>& detections) {
     const Scalar widest = static_cast<Scalar>(std::max(config_.gate, config_.recovery_gate));
-    assignment_.reset(static_cast<int>(detections.size()));
+    assignment_.reset(static_cast<int>(detections.size()), config_.max_pairs_per_frame);
     for (const std::uint32_t slot : row_slot_) row_of_slot_[slot] = none;
     row_slot_.clear();
     const auto cost_of = [&](int row, const DetectionType& d) {

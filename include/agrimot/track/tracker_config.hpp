@@ -2,6 +2,7 @@
 /// \file
 /// Every choice the tracker makes, with the paper's values and the ones we recommend.
 
+#include <cstddef>
 #include <optional>
 
 #include "agrimot/core/chi2.hpp"
@@ -40,6 +41,18 @@ struct TrackerConfig {
   /// Edge (m) of the spatial index's finest cells, coarser levels doubling it: a matter of speed
   /// only, best near the reach of a typical gate (a few centimetres for fruit).
   double index_cell = 0.05;
+  /// Default of max_pairs_per_frame: 2^20 pairs, far above a normal frame (the paper's scenes
+  /// have about a hundred tracks, the 10,000-fruit row benchmark a few pairs per detection) and
+  /// about 70 MB of pairs and scratch at the limit.
+  static constexpr std::size_t default_max_pairs_per_frame = std::size_t{1} << 20;
+  /// Most gated (track, detection) pairs, counted in pairs, that one frame keeps; >= 1. A frame
+  /// with more (thousands of detections in the gates of thousands of tracks) is degraded instead
+  /// of taking memory and time in the product of the two: each track keeps only its k cheapest
+  /// pairs, k = max(1, floor(max_pairs_per_frame / tracks with a pair)), each detection keeps
+  /// only its k cheapest of those, and k is halved until no connected component of the pairs
+  /// needs a dense matrix of more than max_pairs_per_frame cells (docs/tracking.md, "Limits").
+  /// Frames within the limit are not changed by it, to the last bit.
+  std::size_t max_pairs_per_frame = default_max_pairs_per_frame;
 
   /// Exactly the paper (§2.4): eq. (2) cost, χ²(0.95, 3 DoF) gate applied before the Hungarian
   /// solve, tentative tracks dropped on their first miss, confirmed tracks never removed; the
