@@ -145,7 +145,10 @@ void update_finite(const Model& m, Gaussian<typename Model::ScalarType, Model::s
 /// Joseph form (I − K H) P (I − K H)ᵀ + K R Kᵀ, which stays symmetric positive definite under
 /// rounding where the short form (I − K H) P does not; P is then made exactly symmetric.
 /// Preconditions: P and R symmetric (validate() checks detections). Throws InvalidArgument for a
-/// non-finite entry in x or z, NumericalError when S is not positive definite.
+/// non-finite entry in x or z, NumericalError when S or the updated P is not positive definite in
+/// floating point (covariances so nearly singular that the update's rounding exceeds their
+/// smallest eigenvalues); x is then unchanged. Otherwise the updated P is exactly symmetric and
+/// has a Cholesky factor.
 template <class Model>
 void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_dim>& x,
             const Gaussian<typename Model::ScalarType, Model::measurement_dim>& z) {
@@ -153,7 +156,14 @@ void update(const Model& m, Gaussian<typename Model::ScalarType, Model::state_di
   require_finite(x.cov, "update: state covariance");
   require_finite(z.mean, "update: measurement mean");
   require_finite(z.cov, "update: measurement covariance");
-  detail::update_finite(m, x, z);
+  Gaussian<typename Model::ScalarType, Model::state_dim> updated = x;
+  detail::update_finite(m, updated, z);
+  if (!SmallCholesky<typename Model::ScalarType, Model::state_dim>(updated.cov).ok()) {
+    throw NumericalError(
+        "update: the updated covariance is not positive definite in floating "
+        "point (the covariances are too nearly singular)");
+  }
+  x = updated;
 }
 
 }  // namespace agrimot
