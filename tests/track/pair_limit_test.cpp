@@ -203,10 +203,10 @@ void colocated_frames(int n, std::size_t max_pairs, double bound_mib) {
 
 }  // namespace pair_limit
 
-TEST_CASE("gated_pairs_memory_bomb: 3,000 co-located detections within a 2^16-pair limit",
+TEST_CASE("gated_pairs_memory_bomb: 2,000 co-located detections within a 2^16-pair limit",
           "[track][limits]") {
-  // 9 x 10^6 pairs, about 400 MB unlimited (pairs, solver entries, one dense component).
-  pair_limit::colocated_frames(3000, std::size_t{1} << 16, 64);
+  // 4 x 10^6 pairs, about 160 MB unlimited (pairs, solver entries, one dense component).
+  pair_limit::colocated_frames(2000, std::size_t{1} << 16, 32);
 }
 
 // About 8 s of CPU optimised without instrumentation (every one of the 4 x 10^8 pairs is costed
@@ -214,4 +214,12 @@ TEST_CASE("gated_pairs_memory_bomb: 3,000 co-located detections within a 2^16-pa
 TEST_CASE("gated_pairs_memory_bomb: 20,000 co-located detections stay under 1 GB",
           "[.limits][track]") {
   pair_limit::colocated_frames(20000, agrimot::TrackerConfig::default_max_pairs_per_frame, 1024);
+}
+
+TEST_CASE("max_pairs_per_frame: 0 is rejected", "[track][limits]") {
+  agrimot::TrackerConfig config = agrimot::TrackerConfig::paper();
+  config.max_pairs_per_frame = 0;
+  CHECK_THROWS_AS(agrimot::Tracker3d(config), agrimot::InvalidArgument);
+  config.max_pairs_per_frame = 1;
+  CHECK_NOTHROW(agrimot::Tracker3d(config));
 }
