@@ -11,6 +11,7 @@ agrimot_add_test(agrimot_track_tests
     motion_test.cpp
     pair_limit_test.cpp
     probe_columns_test.cpp
+    soak_test.cpp
     spatial_index_test.cpp
     user_model_test.cpp
   OPTIMIZED)
