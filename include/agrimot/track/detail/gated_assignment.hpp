@@ -57,7 +57,10 @@ class GatedAssignment {
   }
   /// A gated pair; each (row, col) at most once.
   void add(int row, int col, Scalar cost) {
-    if (limited_ && !nearer(Pair(row, col, cost), at(bound_, row), true)) return;
+    if (limited_) {
+      add_beyond_limit(row, col, cost);
+      return;
+    }
     pairs_.emplace_back(row, col, cost);
     if (pairs_.size() >= thin_at_) thin_rows();
   }
@@ -103,9 +106,18 @@ class GatedAssignment {
     Scalar cost = 0;
   };
 
+  /// add() on a frame already beyond the limit: a pair that ranks below its track's bound is
+  /// dropped at once. Out of line, like the thinning, so that add() stays small enough to be
+  /// inlined into the tracker's loop over the pairs.
+  [[gnu::noinline]] void add_beyond_limit(int row, int col, Scalar cost) {
+    if (!nearer(Pair(row, col, cost), at(bound_, row), true)) return;
+    pairs_.emplace_back(row, col, cost);
+    if (pairs_.size() >= thin_at_) thin_rows();
+  }
+
   /// While pairs are added: each track keeps its k cheapest, k from the tracks with a pair so
   /// far (no more than at the end of the frame, so k is no less than the final one).
-  void thin_rows() {
+  [[gnu::noinline, gnu::cold]] void thin_rows() {
     if (!limited_) bound_.assign(keys_.size(), Pair(0, 0, std::numeric_limits<Scalar>::infinity()));
     limited_ = true;
     keep_nearest(true, std::max<std::size_t>(1, max_pairs_ / group_pairs(true)));
@@ -116,7 +128,7 @@ class GatedAssignment {
   }
 
   /// The degradation of a frame beyond max_pairs (see the class).
-  void limit_pairs() {
+  [[gnu::noinline, gnu::cold]] void limit_pairs() {
     limited_ = true;
     std::size_t k = std::max<std::size_t>(1, max_pairs_ / group_pairs(true));
     keep_nearest(true, k);
