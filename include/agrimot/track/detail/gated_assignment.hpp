@@ -155,7 +155,7 @@ class GatedAssignment {
     for (const Pair& p : pairs_) ++offsets_[group_of(p) + 1];
     std::size_t busy = 0;
     for (std::size_t g = 0; g < groups; ++g) {
-      busy += offsets_[g + 1] > 0 ? 1 : 0;
+      if (offsets_[g + 1] > 0) ++busy;
       offsets_[g + 1] += offsets_[g];
     }
     resize_with_headroom(scratch_, pairs_.size());
