@@ -43,7 +43,7 @@ struct TrackerConfig {
   double index_cell = 0.05;
   /// Default of max_pairs_per_frame: 2^20 pairs, far above a normal frame (the paper's scenes
   /// have about a hundred tracks, the 10,000-fruit row benchmark a few pairs per detection) and
-  /// about 70 MB of pairs and scratch at the limit.
+  /// about 80 MB of pairs and scratch (16 bytes a pair in double) at the limit.
   static constexpr std::size_t default_max_pairs_per_frame = std::size_t{1} << 20;
   /// Most gated (track, detection) pairs, counted in pairs, that one frame keeps; >= 1. A frame
   /// with more (thousands of detections in the gates of thousands of tracks) is degraded instead
