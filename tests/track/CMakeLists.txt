@@ -1,5 +1,6 @@
 agrimot_add_test(agrimot_track_tests
   SOURCES
+    all_or_nothing_test.cpp
     association_test.cpp
     bad_input_test.cpp
     deferred_prediction_test.cpp

@@ -95,10 +95,16 @@ class Track {
     now_ = frame;
   }
 
-  /// Fuses an associated detection (validated by the tracker; the state predicted to `frame`) and
-  /// takes over its class, box and score.
-  void associate(const Model& model, const Detection<Scalar>& detection, std::int64_t frame) {
+  /// Fuses an associated detection (validated by the tracker) into the state, predicted to the
+  /// frame of the detection. Throws NumericalError, changing nothing, when the innovation
+  /// covariance is not positive definite.
+  void update(const Model& model, const Detection<Scalar>& detection) {
     detail::update_finite(model, x_, detection.position);
+  }
+
+  /// Counts the association with a detection on `frame`, whose update() is done, and takes over
+  /// its class, box and score.
+  void associated(const Detection<Scalar>& detection, std::int64_t frame) noexcept {
     label_ = detection.label;
     box_ = detection.box;
     score_ = detection.score;

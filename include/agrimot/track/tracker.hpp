@@ -101,13 +101,17 @@ class Tracker {
     model_.Q(Scalar(0));  // validates the model's noise parameters
   }
 
-  /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). Throws
-  /// InvalidArgument, before changing anything, for a bad stamp or a detection whose mean or
-  /// covariance is not finite, symmetric and positive definite. An empty frame is a frame in
-  /// which every track misses. Throws NumericalError when a track's covariance, or its innovation
-  /// covariance with a detection, is no longer positive definite in floating point (which
-  /// validated input reaches only at extreme scales); part of the frame may then be applied
-  /// already.
+  /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). An empty frame
+  /// is a frame in which every track misses.
+  ///
+  /// All or nothing: when it throws, the tracker is as if it had not been called (tracks(),
+  /// find(), frame(), confirmed_count(), the ids to come and every later step's results, to the
+  /// last bit). It throws InvalidArgument for a bad stamp or a detection whose mean or covariance
+  /// is not finite, symmetric and positive definite; NumericalError when a track's covariance,
+  /// or its innovation covariance with a detection, is no longer positive definite in floating
+  /// point (which validated input reaches only at extreme scales); InvalidArgument when a
+  /// prediction meets a non-finite state (models predicted on every frame). Running out of memory
+  /// (std::bad_alloc) is covered while the frame is worked out, not once it is being applied.
   FrameResult step(const std::vector<DetectionType>& detections, Scalar stamp) {
     FrameResult result;
     step(detections, stamp, result);
@@ -120,16 +124,30 @@ class Tracker {
     check_frame(detections, stamp);
     result.clear();
     const Scalar dt = frame_ > 0 ? stamp - last_stamp_ : Scalar(0);
+    // First everything that can fail, writing to tracks only what the undo log can take back,
+    // then the rest, which cannot fail but for memory (see roll_back()).
+    ++frame_;
+    undo_.clear();
+    try {
+      if constexpr (!deferred) {
+        for (std::uint32_t at = 0; at < tracks_.size(); ++at) {
+          log_state(at);
+          tracks_[at].predict(model_, dt);
+        }
+      }
+      collect_candidates(detections);
+      assignment_.solve_pass(static_cast<Scalar>(config_.gate), config_.gate_policy);
+      if (config_.recovery_gate > 0) {
+        assignment_.solve_pass(static_cast<Scalar>(config_.recovery_gate), GatePolicy::forbid);
+      }
+      update_associated(detections);
+      detail::resize_with_headroom(result.detection_track, detections.size());
+    } catch (...) {
+      roll_back();
+      throw;
+    }
     last_stamp_ = stamp;
-    result.frame = ++frame_;
-    if constexpr (!deferred) {
-      for (auto& track : tracks_) track.predict(model_, dt);
-    }
-    collect_candidates(detections);
-    assignment_.solve_pass(static_cast<Scalar>(config_.gate), config_.gate_policy);
-    if (config_.recovery_gate > 0) {
-      assignment_.solve_pass(static_cast<Scalar>(config_.recovery_gate), GatePolicy::forbid);
-    }
+    result.frame = frame_;
     apply_associations(detections, result);
     remove_missed(result);
     start_tracks(detections, result);
@@ -194,6 +212,9 @@ class Tracker {
 
  private:
   static constexpr bool deferred = detail::DeferredPrediction<CheckedModel>::available;
+  static_assert(!deferred || CheckedModel::state_dim == 3,
+                "a model with deferred prediction (ConstantPosition) has the position as its whole "
+                "state, which add_row() works on in a row's Gaussian<Scalar, 3>");
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
   static const TrackerConfig& checked(const TrackerConfig& config) {
@@ -280,8 +301,7 @@ class Tracker {
   /// Makes the track in `slot` a row of this frame's assignment: its position predicted to this
   /// frame and the Cholesky factor of its covariance.
   std::uint32_t add_row(std::uint32_t slot) {
-    TrackType& track = tracks_[position_of_[slot]];
-    if constexpr (deferred) track.catch_up(model_, frame_);
+    const TrackType& track = tracks_[position_of_[slot]];
     const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
     if (row >= row_position_.size()) {
       detail::resize_with_headroom(row_position_, row + std::size_t{1});
@@ -290,8 +310,17 @@ class Tracker {
     // Written in place into storage kept from frame to frame, which a frame like earlier ones
     // then reuses without allocating.
     Gaussian<Scalar, 3>& predicted = row_position_[row];
-    predicted.mean = track.state().mean.template head<3>();
-    predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
+    if constexpr (deferred) {
+      // The track's state (all of it: a deferred model's state is the position) caught up to this
+      // frame here, in the row, as Track::catch_up() would: the track is written at the commit.
+      predicted = track.state();
+      if (track.now_ < frame_) {
+        detail::DeferredPrediction<CheckedModel>::apply(model_, predicted, frame_ - track.now_);
+      }
+    } else {
+      predicted.mean = track.state().mean.template head<3>();
+      predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
+    }
     SmallCholesky<Scalar, 3>& llt = row_llt_[row];
     llt.compute(predicted.cov);
     if (!llt.ok()) {
@@ -303,16 +332,75 @@ class Tracker {
     return row;
   }
 
-  void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
-    detail::resize_with_headroom(result.detection_track, detections.size());
+  /// Fuses each matched detection into its track's state, the one step of a frame's work that
+  /// can fail after costing (NumericalError): for a deferred model into the row's copy of the
+  /// state, for others into the track, whose prediction step() has logged.
+  void update_associated(const std::vector<DetectionType>& detections) {
     // By detection: most detections are matched, where many rows are not. The order of the
     // updates does not matter; each touches one track.
     for (std::size_t j = 0; j < detections.size(); ++j) {
       const int row = assignment_.col_to_row(static_cast<int>(j));
       if (row < 0) continue;
+      if constexpr (deferred) {
+        detail::update_finite(model_, row_position_[static_cast<std::size_t>(row)],
+                              detections[j].position);
+      } else {
+        tracks_[position_of_[row_slot_[static_cast<std::size_t>(row)]]].update(model_,
+                                                                               detections[j]);
+      }
+    }
+  }
+
+  /// Records the state of the track at position `at` before this frame's work changes it.
+  void log_state(std::uint32_t at) {
+    const TrackType& track = tracks_[at];
+    undo_.emplace_back(track.x_, track.now_, at);
+  }
+
+  /// Takes back what a frame that failed has done: the tracks' states, from the last change to the
+  /// first, and the frame counter.
+  ///
+  /// Why the tracker is then as if the frame had not been seen, to the last bit. Before the
+  /// commit, step() writes (1) frame_; (2) with a model predicted on every frame, the state and
+  /// `now` of every track (its prediction, then the Kalman update of the matched ones), each
+  /// track logged in undo_ before its prediction; with a deferred model no track at all: the
+  /// catch-ups and updates are worked out in the rows and copied into the tracks at the commit;
+  /// (3) the per-frame scratch (assignment, rows, the index's probes), which every frame sets up
+  /// afresh before reading it; and (4) index_.advance(frame). Restoring the log from its end puts
+  /// every track's (state, now) back to the value it had before the frame; positions in tracks_
+  /// do not move before the commit, so each entry names its track. As for (4): advance(f) only
+  /// moves tracks between the index's levels and builds the grid, and leaves every track's next
+  /// move due after f, so that a second advance(f) does nothing; the only frame a tracker rolled
+  /// back from f can process next is f again, whose advance(f) then finds the index exactly as a
+  /// tracker that never failed leaves it after its own advance(f). So every later frame sees the
+  /// same tracks, index and counters as in a tracker that was never given the bad frame.
+  void roll_back() noexcept {
+    for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) {
+      TrackType& track = tracks_[it->at];
+      track.x_ = it->state;
+      track.now_ = it->now;
+    }
+    undo_.clear();
+    --frame_;
+  }
+
+  /// Commits the rows' states (deferred models) and the associations of update_associated().
+  void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
+    if constexpr (deferred) {
+      // Every row, matched or not, is caught up, as the costing found it: a track costed on
+      // every frame then never has more than one frame to catch up.
+      for (std::size_t row = 0; row < row_slot_.size(); ++row) {
+        TrackType& track = tracks_[position_of_[row_slot_[row]]];
+        track.x_ = row_position_[row];
+        track.now_ = frame_;
+      }
+    }
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+      const int row = assignment_.col_to_row(static_cast<int>(j));
+      if (row < 0) continue;
       const std::uint32_t slot = row_slot_[static_cast<std::size_t>(row)];
       TrackType& track = tracks_[position_of_[slot]];
-      track.associate(model_, detections[j], frame_);
+      track.associated(detections[j], frame_);
       if (config_.covariance_floor > 0) {
         track.floor_position_covariance(static_cast<Scalar>(config_.covariance_floor));
       }
@@ -432,6 +520,15 @@ class Tracker {
     return static_cast<std::uint32_t>(position_of_.size() - 1);
   }
 
+  /// A track's state before the current frame changed it, to restore if the frame fails.
+  struct Undo {
+    Undo(const typename TrackType::State& x, std::int64_t frame, std::uint32_t position)
+        : state(x), now(frame), at(position) {}
+    typename TrackType::State state;
+    std::int64_t now;
+    std::uint32_t at;  ///< position in tracks_
+  };
+
   /// A confirmed track's last association, to check max_misses frames later.
   struct Expiry {
     std::int64_t frame;
@@ -467,6 +564,7 @@ class Tracker {
   std::vector<Gaussian<Scalar, 3>> row_position_;  ///< per row (entries past the rows unused)
   std::vector<SmallCholesky<Scalar, 3>> row_llt_;
   std::vector<std::uint32_t> removed_;
+  std::vector<Undo> undo_;  ///< this frame's changes to track states, in order
 };
 
 /// Tracker of static objects (fruit) in double precision: the paper's world model.
