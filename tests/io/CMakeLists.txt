@@ -8,3 +8,10 @@ agrimot_add_test(agrimot_io_dataset_tests
   LIBS agrimot::io)
 target_compile_definitions(agrimot_io_dataset_tests
   PRIVATE AGRIMOT_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/docs/schema")
+
+# Tracker state files, checked over a simulated plant (agrimot::sim's greenhouse and camera path):
+# with the optimised tests, as the restart test runs the tracker over thousands of frames.
+if(TARGET agrimot::sim)
+  target_sources(agrimot_io_pcd_tests PRIVATE tracker_state_test.cpp)
+  target_link_libraries(agrimot_io_pcd_tests PRIVATE agrimot::sim)
+endif()

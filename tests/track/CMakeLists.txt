@@ -12,6 +12,7 @@ agrimot_add_test(agrimot_track_tests
     motion_test.cpp
     probe_columns_test.cpp
     spatial_index_test.cpp
+    tracker_state_test.cpp
     user_model_test.cpp
   OPTIMIZED)
 

@@ -95,6 +95,21 @@ class Track {
     now_ = frame;
   }
 
+  /// A track as recorded in a TrackerState (TrackRecord), its state predicted to `now`.
+  template <class Record>
+  Track(const Record& r, std::int64_t now)
+      : id_(r.id),
+        x_(r.state),
+        box_(r.box),
+        score_(r.score),
+        birth_frame_(r.birth_frame),
+        last_frame_(r.last_frame),
+        now_(now),
+        label_(r.label),
+        hits_(r.hits),
+        run_(r.run),
+        status_(r.status) {}
+
   /// Fuses an associated detection (validated by the tracker) into the state, predicted to the
   /// frame of the detection. Throws NumericalError, changing nothing, when the innovation
   /// covariance is not positive definite.

@@ -28,6 +28,7 @@
 #include "agrimot/track/frame_result.hpp"
 #include "agrimot/track/track.hpp"
 #include "agrimot/track/tracker_config.hpp"
+#include "agrimot/track/tracker_state.hpp"
 
 namespace agrimot {
 
@@ -99,6 +100,43 @@ class Tracker {
                static_cast<Scalar>(config.index_cell), noise_per_step(model),
                config.cost == CostModel::innovation) {
     model_.Q(Scalar(0));  // validates the model's noise parameters
+  }
+
+  /// A tracker that goes on from `state` (from state(), possibly of another process: see
+  /// agrimot/io/tracker_state_json.hpp): on every later frame it gives the results and tracks, to
+  /// the last bit, that the tracker the state was taken from gives. Throws InvalidArgument for a
+  /// bad configuration or model (as the constructor above) or a state no tracker can be in (ids
+  /// not increasing or not below next_id, frame numbers out of order, counters out of range, a
+  /// tentative track that missed a frame, a non-finite or non-symmetric state, ...).
+  explicit Tracker(const TrackerState<CheckedModel>& state) : Tracker(state.config, state.model) {
+    restore(state);
+  }
+
+  /// The complete state, from which Tracker(const TrackerState&) builds a tracker that goes on
+  /// exactly as this one. O(tracks); brings every track up to date, as tracks() does.
+  TrackerState<CheckedModel> state() const {
+    TrackerState<CheckedModel> out;
+    out.config = config_;
+    out.model = model_;
+    out.frame = frame_;
+    out.last_stamp = last_stamp_;
+    out.next_id = next_id_;
+    out.tracks.reserve(tracks_.size());
+    for (const TrackType& t : tracks()) {
+      typename TrackerState<CheckedModel>::TrackRecord r;
+      r.id = t.id_;
+      r.state = t.x_;
+      r.label = t.label_;
+      r.box = t.box_;
+      r.score = t.score_;
+      r.birth_frame = t.birth_frame_;
+      r.last_frame = t.last_frame_;
+      r.hits = t.hits_;
+      r.run = t.run_;
+      r.status = t.status_;
+      out.tracks.push_back(r);
+    }
+    return out;
   }
 
   /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). An empty frame
@@ -518,6 +556,99 @@ class Tracker {
     position_of_.push_back(none);
     row_of_slot_.push_back(none);
     return static_cast<std::uint32_t>(position_of_.size() - 1);
+  }
+
+  /// Sets up the tracks and bookkeeping of `state` in a tracker built with its config and model.
+  void restore(const TrackerState<CheckedModel>& state) {
+    check_state(state);
+    frame_ = state.frame;
+    last_stamp_ = state.last_stamp;
+    next_id_ = state.next_id;
+    tracks_.reserve(state.tracks.size());
+    // Slots as a fresh tracker would give them: which slot a track has is seen by nothing but
+    // the order in which the index visits tracks, on which no result depends (the assignment
+    // ranks its rows by id and its sub-problems are dense).
+    for (const auto& r : state.tracks) {
+      const auto slot = static_cast<std::uint32_t>(tracks_.size());
+      tracks_.push_back(TrackType(r, frame_));
+      slot_of_.push_back(slot);
+      position_of_.push_back(slot);
+      row_of_slot_.push_back(none);
+      const TrackType& track = tracks_.back();
+      if (track.confirmed()) {
+        ++confirmed_;
+      } else {
+        tentative_.push_back(slot);
+      }
+      // The index keeps a bound on each track's spread from a frame at which it knew the
+      // covariance: here the tracker's frame, to which the state is predicted. From there the
+      // bound grows as the deferred prediction does, so it holds as the one set at the last
+      // update would; only which tracks are visited beyond those that pass the gate can differ.
+      if (indexed()) index_.set(slot, track.position(), track.label(), frame_);
+    }
+    if (config_.max_misses) {
+      // Only a track's last association can expire it, and it is the only entry of the original
+      // agenda that can remove a live track (expire() checks last_frame): one entry per track, in
+      // frame order.
+      for (std::uint32_t slot = 0; slot < tracks_.size(); ++slot) {
+        expiry_.push_back({tracks_[slot].last_frame(), slot, tracks_[slot].id()});
+      }
+      std::stable_sort(expiry_.begin(), expiry_.end(),
+                       [](const Expiry& a, const Expiry& b) { return a.frame < b.frame; });
+    }
+    if constexpr (deferred) catch_up_.set_synced(frame_);
+  }
+
+  /// Throws InvalidArgument unless `state` is one a tracker with its config can be in.
+  static void check_state(const TrackerState<CheckedModel>& state) {
+    const auto fail = [](const std::string& what) {
+      throw InvalidArgument("TrackerState: " + what);
+    };
+    if (state.frame < 0) fail("frame must be >= 0");
+    if (!std::isfinite(state.last_stamp)) fail("last_stamp must be finite");
+    if (state.frame == 0 && !state.tracks.empty()) fail("tracks before the first frame");
+    TrackId previous = 0;
+    for (std::size_t i = 0; i < state.tracks.size(); ++i) {
+      const auto& r = state.tracks[i];
+      const std::string name = "track " + std::to_string(i) + " (id " + std::to_string(r.id) + ")";
+      if (r.id <= previous) fail(name + ": ids must be positive and increasing");
+      if (r.id >= state.next_id) fail(name + ": id must be below next_id");
+      previous = r.id;
+      if (!(1 <= r.birth_frame && r.birth_frame <= r.last_frame && r.last_frame <= state.frame)) {
+        fail(name + ": needs 1 <= birth_frame <= last_frame <= frame");
+      }
+      const std::int64_t span = r.last_frame - r.birth_frame + 1;
+      if (!(1 <= r.run && r.run <= r.hits && r.hits <= span)) {
+        fail(name + ": needs 1 <= run <= hits <= last_frame - birth_frame + 1");
+      }
+      if (r.status != TrackStatus::tentative && r.status != TrackStatus::confirmed) {
+        fail(name + ": unknown status");
+      }
+      if (r.status == TrackStatus::tentative &&
+          (state.config.n_init == 0 || r.last_frame != state.frame || r.hits != span ||
+           r.run != r.hits || r.run > state.config.n_init)) {
+        fail(name +
+             ": a tentative track is associated on every frame since its birth, n_init "
+             "times at most");
+      }
+      if (r.status == TrackStatus::confirmed && state.config.max_misses &&
+          state.frame - r.last_frame > *state.config.max_misses) {
+        fail(name + ": missed more than max_misses frames");
+      }
+      if (!r.state.mean.allFinite() || !r.state.cov.allFinite()) {
+        fail(name + ": the state is not finite");
+      }
+      // As symmetric as a detection's covariance must be: a track's starts as one.
+      const Scalar bound = default_symmetry_tolerance<Scalar>() * r.state.cov.cwiseAbs().maxCoeff();
+      if (!((r.state.cov - r.state.cov.transpose()).cwiseAbs().maxCoeff() <= bound)) {
+        fail(name + ": the state's covariance is not symmetric");
+      }
+      if (!std::isfinite(r.score) || !std::isfinite(r.box.x) || !std::isfinite(r.box.y) ||
+          !std::isfinite(r.box.w) || !std::isfinite(r.box.h)) {
+        fail(name + ": non-finite score or box");
+      }
+    }
+    if (state.next_id < 1) fail("next_id must be >= 1");
   }
 
   /// A track's state before the current frame changed it, to restore if the frame fails.
