@@ -9,9 +9,10 @@ agrimot_add_test(agrimot_io_dataset_tests
 target_compile_definitions(agrimot_io_dataset_tests
   PRIVATE AGRIMOT_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/docs/schema")
 
-# Tracker state files, checked over a simulated plant (agrimot::sim's greenhouse and camera path):
-# with the optimised tests, as the restart test runs the tracker over thousands of frames.
+# Tracker state files, checked over a simulated plant (agrimot::sim's greenhouse and camera path).
+# Here, unoptimised, it adds 12.5 s of CPU to the unit's compile and 22 s of test cases (9 s the
+# longest); in agrimot_io_pcd_tests, optimised, it added 57 s of CPU to compile.
 if(TARGET agrimot::sim)
-  target_sources(agrimot_io_pcd_tests PRIVATE tracker_state_test.cpp)
-  target_link_libraries(agrimot_io_pcd_tests PRIVATE agrimot::sim)
+  target_sources(agrimot_io_dataset_tests PRIVATE tracker_state_test.cpp)
+  target_link_libraries(agrimot_io_dataset_tests PRIVATE agrimot::sim)
 endif()
