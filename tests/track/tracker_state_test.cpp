@@ -90,6 +90,50 @@ TEST_CASE("A tracker built from a state goes on as the original", "[tracker][sta
   REQUIRE(state.tracks[1].state.cov(0, 0) == variance_at_4 + 1e-7);
 }
 
+/// The round trip of the test above for another tracker type: a tracker built from the state
+/// after frame 3 gives the original's results and tracks, bit for bit, on frames 4 and 5.
+template <class TrackerType>
+void check_round_trip() {
+  using Scalar = typename TrackerType::Scalar;
+  std::vector<std::vector<agrimot::Detection<Scalar>>> all;
+  for (const auto& frame : frames()) {
+    all.emplace_back();
+    for (const auto& d : frame) {
+      agrimot::Detection<Scalar> e;
+      e.position.mean = d.position.mean.cast<Scalar>();
+      e.position.cov = d.position.cov.cast<Scalar>();
+      e.label = d.label;
+      all.back().push_back(e);
+    }
+  }
+  TrackerType original(config());
+  for (std::size_t k = 0; k < 3; ++k) original.step(all[k], Scalar(0.5) * static_cast<Scalar>(k));
+  TrackerType resumed(original.state());
+  for (std::size_t k = 3; k < all.size(); ++k) {
+    const Scalar stamp = Scalar(0.5) * static_cast<Scalar>(k);
+    REQUIRE(original.step(all[k], stamp).detection_track ==
+            resumed.step(all[k], stamp).detection_track);
+    REQUIRE(original.tracks().size() == resumed.tracks().size());
+    for (std::size_t i = 0; i < original.tracks().size(); ++i) {
+      const auto& x = original.tracks()[i];
+      const auto& y = resumed.tracks()[i];
+      REQUIRE(x.id() == y.id());
+      REQUIRE(x.status() == y.status());
+      REQUIRE((x.state().mean.array() == y.state().mean.array()).all());
+      REQUIRE((x.state().cov.array() == y.state().cov.array()).all());
+      REQUIRE(x.misses() == y.misses());
+    }
+  }
+  REQUIRE(resumed.tracks().size() == 4);
+}
+
+TEST_CASE("Float and constant-velocity trackers built from a state go on as the original",
+          "[tracker][state]") {
+  check_round_trip<agrimot::Tracker3f>();
+  check_round_trip<agrimot::TrackerCv3d>();
+  check_round_trip<agrimot::TrackerCv3f>();
+}
+
 TEST_CASE("A state no tracker can be in is an InvalidArgument", "[tracker][state]") {
   using State = agrimot::TrackerState<agrimot::ConstantPosition<double, 3>>;
   require_rejected([](State& s) { s.tracks[1].id = 1; }, "ids must be positive and increasing");
