@@ -1,5 +1,6 @@
 agrimot_add_test(agrimot_track_tests
   SOURCES
+    all_or_nothing_test.cpp
     association_test.cpp
     bad_input_test.cpp
     deferred_prediction_test.cpp
@@ -13,6 +14,7 @@ agrimot_add_test(agrimot_track_tests
     probe_columns_test.cpp
     soak_test.cpp
     spatial_index_test.cpp
+    tracker_state_test.cpp
     user_model_test.cpp
   OPTIMIZED)
 

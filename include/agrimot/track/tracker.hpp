@@ -28,6 +28,7 @@
 #include "agrimot/track/frame_result.hpp"
 #include "agrimot/track/track.hpp"
 #include "agrimot/track/tracker_config.hpp"
+#include "agrimot/track/tracker_state.hpp"
 
 namespace agrimot {
 
@@ -102,13 +103,54 @@ class Tracker {
     model_.Q(Scalar(0));  // validates the model's noise parameters
   }
 
-  /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). Throws
-  /// InvalidArgument, before changing anything, for a bad stamp or a detection whose mean or
-  /// covariance is not finite, symmetric and positive definite. An empty frame is a frame in
-  /// which every track misses. Throws NumericalError when a track's covariance, or its innovation
-  /// covariance with a detection, is no longer positive definite in floating point (which
-  /// validated input reaches only at extreme scales); part of the frame may then be applied
-  /// already.
+  /// A tracker that goes on from `state` (from state(), possibly of another process: see
+  /// agrimot/io/tracker_state_json.hpp): on every later frame it gives the results and tracks, to
+  /// the last bit, that the tracker the state was taken from gives. Throws InvalidArgument for a
+  /// bad configuration or model (as the constructor above) or a state no tracker can be in (ids
+  /// not increasing or not below next_id, frame numbers out of order, counters out of range, a
+  /// tentative track that missed a frame, a non-finite or non-symmetric state, ...).
+  explicit Tracker(const TrackerState<CheckedModel>& state) : Tracker(state.config, state.model) {
+    restore(state);
+  }
+
+  /// The complete state, from which Tracker(const TrackerState&) builds a tracker that goes on
+  /// exactly as this one. O(tracks); brings every track up to date, as tracks() does.
+  TrackerState<CheckedModel> state() const {
+    TrackerState<CheckedModel> out;
+    out.config = config_;
+    out.model = model_;
+    out.frame = frame_;
+    out.last_stamp = last_stamp_;
+    out.next_id = next_id_;
+    out.tracks.reserve(tracks_.size());
+    for (const TrackType& t : tracks()) {
+      typename TrackerState<CheckedModel>::TrackRecord r;
+      r.id = t.id_;
+      r.state = t.x_;
+      r.label = t.label_;
+      r.box = t.box_;
+      r.score = t.score_;
+      r.birth_frame = t.birth_frame_;
+      r.last_frame = t.last_frame_;
+      r.hits = t.hits_;
+      r.run = t.run_;
+      r.status = t.status_;
+      out.tracks.push_back(r);
+    }
+    return out;
+  }
+
+  /// Processes one frame of detections taken at `stamp` (seconds, non-decreasing). An empty frame
+  /// is a frame in which every track misses.
+  ///
+  /// All or nothing: when it throws, the tracker is as if it had not been called (tracks(),
+  /// find(), frame(), confirmed_count(), the ids to come and every later step's results, to the
+  /// last bit). It throws InvalidArgument for a bad stamp or a detection whose mean or covariance
+  /// is not finite, symmetric and positive definite; NumericalError when a track's covariance,
+  /// or its innovation covariance with a detection, is no longer positive definite in floating
+  /// point (which validated input reaches only at extreme scales); InvalidArgument when a
+  /// prediction meets a non-finite state (models predicted on every frame). Running out of memory
+  /// (std::bad_alloc) is covered while the frame is worked out, not once it is being applied.
   FrameResult step(const std::vector<DetectionType>& detections, Scalar stamp) {
     FrameResult result;
     step(detections, stamp, result);
@@ -121,16 +163,30 @@ class Tracker {
     check_frame(detections, stamp);
     result.clear();
     const Scalar dt = frame_ > 0 ? stamp - last_stamp_ : Scalar(0);
+    // First everything that can fail, writing to tracks only what the undo log can take back,
+    // then the rest, which cannot fail but for memory (see roll_back()).
+    ++frame_;
+    undo_.clear();
+    try {
+      if constexpr (!deferred) {
+        for (std::uint32_t at = 0; at < tracks_.size(); ++at) {
+          log_state(at);
+          tracks_[at].predict(model_, dt);
+        }
+      }
+      collect_candidates(detections);
+      assignment_.solve_pass(static_cast<Scalar>(config_.gate), config_.gate_policy);
+      if (config_.recovery_gate > 0) {
+        assignment_.solve_pass(static_cast<Scalar>(config_.recovery_gate), GatePolicy::forbid);
+      }
+      update_associated(detections);
+      detail::resize_with_headroom(result.detection_track, detections.size());
+    } catch (...) {
+      roll_back();
+      throw;
+    }
     last_stamp_ = stamp;
-    result.frame = ++frame_;
-    if constexpr (!deferred) {
-      for (auto& track : tracks_) track.predict(model_, dt);
-    }
-    collect_candidates(detections);
-    assignment_.solve_pass(static_cast<Scalar>(config_.gate), config_.gate_policy);
-    if (config_.recovery_gate > 0) {
-      assignment_.solve_pass(static_cast<Scalar>(config_.recovery_gate), GatePolicy::forbid);
-    }
+    result.frame = frame_;
     apply_associations(detections, result);
     remove_missed(result);
     start_tracks(detections, result);
@@ -195,6 +251,9 @@ class Tracker {
 
  private:
   static constexpr bool deferred = detail::DeferredPrediction<CheckedModel>::available;
+  static_assert(!deferred || CheckedModel::state_dim == 3,
+                "a model with deferred prediction (ConstantPosition) has the position as its whole "
+                "state, which add_row() works on in a row's Gaussian<Scalar, 3>");
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
   static const TrackerConfig& checked(const TrackerConfig& config) {
@@ -281,8 +340,7 @@ class Tracker {
   /// Makes the track in `slot` a row of this frame's assignment: its position predicted to this
   /// frame and the Cholesky factor of its covariance.
   std::uint32_t add_row(std::uint32_t slot) {
-    TrackType& track = tracks_[position_of_[slot]];
-    if constexpr (deferred) track.catch_up(model_, frame_);
+    const TrackType& track = tracks_[position_of_[slot]];
     const auto row = static_cast<std::uint32_t>(assignment_.add_row(track.id()));
     if (row >= row_position_.size()) {
       detail::resize_with_headroom(row_position_, row + std::size_t{1});
@@ -291,8 +349,17 @@ class Tracker {
     // Written in place into storage kept from frame to frame, which a frame like earlier ones
     // then reuses without allocating.
     Gaussian<Scalar, 3>& predicted = row_position_[row];
-    predicted.mean = track.state().mean.template head<3>();
-    predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
+    if constexpr (deferred) {
+      // The track's state (all of it: a deferred model's state is the position) caught up to this
+      // frame here, in the row, as Track::catch_up() would: the track is written at the commit.
+      predicted = track.state();
+      if (track.now_ < frame_) {
+        detail::DeferredPrediction<CheckedModel>::apply(model_, predicted, frame_ - track.now_);
+      }
+    } else {
+      predicted.mean = track.state().mean.template head<3>();
+      predicted.cov = track.state().cov.template topLeftCorner<3, 3>();
+    }
     SmallCholesky<Scalar, 3>& llt = row_llt_[row];
     llt.compute(predicted.cov);
     if (!llt.ok()) {
@@ -304,16 +371,75 @@ class Tracker {
     return row;
   }
 
-  void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
-    detail::resize_with_headroom(result.detection_track, detections.size());
+  /// Fuses each matched detection into its track's state, the one step of a frame's work that
+  /// can fail after costing (NumericalError): for a deferred model into the row's copy of the
+  /// state, for others into the track, whose prediction step() has logged.
+  void update_associated(const std::vector<DetectionType>& detections) {
     // By detection: most detections are matched, where many rows are not. The order of the
     // updates does not matter; each touches one track.
     for (std::size_t j = 0; j < detections.size(); ++j) {
       const int row = assignment_.col_to_row(static_cast<int>(j));
       if (row < 0) continue;
+      if constexpr (deferred) {
+        detail::update_finite(model_, row_position_[static_cast<std::size_t>(row)],
+                              detections[j].position);
+      } else {
+        tracks_[position_of_[row_slot_[static_cast<std::size_t>(row)]]].update(model_,
+                                                                               detections[j]);
+      }
+    }
+  }
+
+  /// Records the state of the track at position `at` before this frame's work changes it.
+  void log_state(std::uint32_t at) {
+    const TrackType& track = tracks_[at];
+    undo_.emplace_back(track.x_, track.now_, at);
+  }
+
+  /// Takes back what a frame that failed has done: the tracks' states, from the last change to the
+  /// first, and the frame counter.
+  ///
+  /// Why the tracker is then as if the frame had not been seen, to the last bit. Before the
+  /// commit, step() writes (1) frame_; (2) with a model predicted on every frame, the state and
+  /// `now` of every track (its prediction, then the Kalman update of the matched ones), each
+  /// track logged in undo_ before its prediction; with a deferred model no track at all: the
+  /// catch-ups and updates are worked out in the rows and copied into the tracks at the commit;
+  /// (3) the per-frame scratch (assignment, rows, the index's probes), which every frame sets up
+  /// afresh before reading it; and (4) index_.advance(frame). Restoring the log from its end puts
+  /// every track's (state, now) back to the value it had before the frame; positions in tracks_
+  /// do not move before the commit, so each entry names its track. As for (4): advance(f) only
+  /// moves tracks between the index's levels and builds the grid, and leaves every track's next
+  /// move due after f, so that a second advance(f) does nothing; the only frame a tracker rolled
+  /// back from f can process next is f again, whose advance(f) then finds the index exactly as a
+  /// tracker that never failed leaves it after its own advance(f). So every later frame sees the
+  /// same tracks, index and counters as in a tracker that was never given the bad frame.
+  void roll_back() noexcept {
+    for (auto it = undo_.rbegin(); it != undo_.rend(); ++it) {
+      TrackType& track = tracks_[it->at];
+      track.x_ = it->state;
+      track.now_ = it->now;
+    }
+    undo_.clear();
+    --frame_;
+  }
+
+  /// Commits the rows' states (deferred models) and the associations of update_associated().
+  void apply_associations(const std::vector<DetectionType>& detections, FrameResult& result) {
+    if constexpr (deferred) {
+      // Every row, matched or not, is caught up, as the costing found it: a track costed on
+      // every frame then never has more than one frame to catch up.
+      for (std::size_t row = 0; row < row_slot_.size(); ++row) {
+        TrackType& track = tracks_[position_of_[row_slot_[row]]];
+        track.x_ = row_position_[row];
+        track.now_ = frame_;
+      }
+    }
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+      const int row = assignment_.col_to_row(static_cast<int>(j));
+      if (row < 0) continue;
       const std::uint32_t slot = row_slot_[static_cast<std::size_t>(row)];
       TrackType& track = tracks_[position_of_[slot]];
-      track.associate(model_, detections[j], frame_);
+      track.associated(detections[j], frame_);
       if (config_.covariance_floor > 0) {
         track.floor_position_covariance(static_cast<Scalar>(config_.covariance_floor));
       }
@@ -433,6 +559,108 @@ class Tracker {
     return static_cast<std::uint32_t>(position_of_.size() - 1);
   }
 
+  /// Sets up the tracks and bookkeeping of `state` in a tracker built with its config and model.
+  void restore(const TrackerState<CheckedModel>& state) {
+    check_state(state);
+    frame_ = state.frame;
+    last_stamp_ = state.last_stamp;
+    next_id_ = state.next_id;
+    tracks_.reserve(state.tracks.size());
+    // Slots as a fresh tracker would give them: which slot a track has is seen by nothing but
+    // the order in which the index visits tracks, on which no result depends (the assignment
+    // ranks its rows by id and its sub-problems are dense).
+    for (const auto& r : state.tracks) {
+      const auto slot = static_cast<std::uint32_t>(tracks_.size());
+      tracks_.push_back(TrackType(r, frame_));
+      slot_of_.push_back(slot);
+      position_of_.push_back(slot);
+      row_of_slot_.push_back(none);
+      const TrackType& track = tracks_.back();
+      if (track.confirmed()) {
+        ++confirmed_;
+      } else {
+        tentative_.push_back(slot);
+      }
+      // The index keeps a bound on each track's spread from a frame at which it knew the
+      // covariance: here the tracker's frame, to which the state is predicted. From there the
+      // bound grows as the deferred prediction does, so it holds as the one set at the last
+      // update would; only which tracks are visited beyond those that pass the gate can differ.
+      if (indexed()) index_.set(slot, track.position(), track.label(), frame_);
+    }
+    if (config_.max_misses) {
+      // Only a track's last association can expire it, and it is the only entry of the original
+      // agenda that can remove a live track (expire() checks last_frame): one entry per track, in
+      // frame order.
+      for (std::uint32_t slot = 0; slot < tracks_.size(); ++slot) {
+        expiry_.push_back({tracks_[slot].last_frame(), slot, tracks_[slot].id()});
+      }
+      std::stable_sort(expiry_.begin(), expiry_.end(),
+                       [](const Expiry& a, const Expiry& b) { return a.frame < b.frame; });
+    }
+    if constexpr (deferred) catch_up_.set_synced(frame_);
+  }
+
+  /// Throws InvalidArgument unless `state` is one a tracker with its config can be in.
+  static void check_state(const TrackerState<CheckedModel>& state) {
+    const auto fail = [](const std::string& what) {
+      throw InvalidArgument("TrackerState: " + what);
+    };
+    if (state.frame < 0) fail("frame must be >= 0");
+    if (!std::isfinite(state.last_stamp)) fail("last_stamp must be finite");
+    if (state.frame == 0 && !state.tracks.empty()) fail("tracks before the first frame");
+    TrackId previous = 0;
+    for (std::size_t i = 0; i < state.tracks.size(); ++i) {
+      const auto& r = state.tracks[i];
+      const std::string name = "track " + std::to_string(i) + " (id " + std::to_string(r.id) + ")";
+      if (r.id <= previous) fail(name + ": ids must be positive and increasing");
+      if (r.id >= state.next_id) fail(name + ": id must be below next_id");
+      previous = r.id;
+      if (!(1 <= r.birth_frame && r.birth_frame <= r.last_frame && r.last_frame <= state.frame)) {
+        fail(name + ": needs 1 <= birth_frame <= last_frame <= frame");
+      }
+      const std::int64_t span = r.last_frame - r.birth_frame + 1;
+      if (!(1 <= r.run && r.run <= r.hits && r.hits <= span)) {
+        fail(name + ": needs 1 <= run <= hits <= last_frame - birth_frame + 1");
+      }
+      if (r.status != TrackStatus::tentative && r.status != TrackStatus::confirmed) {
+        fail(name + ": unknown status");
+      }
+      if (r.status == TrackStatus::tentative &&
+          (state.config.n_init == 0 || r.last_frame != state.frame || r.hits != span ||
+           r.run != r.hits || r.run > state.config.n_init)) {
+        fail(name +
+             ": a tentative track is associated on every frame since its birth, n_init "
+             "times at most");
+      }
+      if (r.status == TrackStatus::confirmed && state.config.max_misses &&
+          state.frame - r.last_frame > *state.config.max_misses) {
+        fail(name + ": missed more than max_misses frames");
+      }
+      if (!r.state.mean.allFinite() || !r.state.cov.allFinite()) {
+        fail(name + ": the state is not finite");
+      }
+      // As symmetric as a detection's covariance must be: a track's starts as one.
+      const Scalar bound = default_symmetry_tolerance<Scalar>() * r.state.cov.cwiseAbs().maxCoeff();
+      if (!((r.state.cov - r.state.cov.transpose()).cwiseAbs().maxCoeff() <= bound)) {
+        fail(name + ": the state's covariance is not symmetric");
+      }
+      if (!std::isfinite(r.score) || !std::isfinite(r.box.x) || !std::isfinite(r.box.y) ||
+          !std::isfinite(r.box.w) || !std::isfinite(r.box.h)) {
+        fail(name + ": non-finite score or box");
+      }
+    }
+    if (state.next_id < 1) fail("next_id must be >= 1");
+  }
+
+  /// A track's state before the current frame changed it, to restore if the frame fails.
+  struct Undo {
+    Undo(const typename TrackType::State& x, std::int64_t frame, std::uint32_t position)
+        : state(x), now(frame), at(position) {}
+    typename TrackType::State state;
+    std::int64_t now;
+    std::uint32_t at;  ///< position in tracks_
+  };
+
   /// A confirmed track's last association, to check max_misses frames later.
   struct Expiry {
     std::int64_t frame;
@@ -468,6 +696,7 @@ class Tracker {
   std::vector<Gaussian<Scalar, 3>> row_position_;  ///< per row (entries past the rows unused)
   std::vector<SmallCholesky<Scalar, 3>> row_llt_;
   std::vector<std::uint32_t> removed_;
+  std::vector<Undo> undo_;  ///< this frame's changes to track states, in order
 };
 
 /// Tracker of static objects (fruit) in double precision: the paper's world model.
