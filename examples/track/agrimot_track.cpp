@@ -1,8 +1,9 @@
 // agrimot-track: the world model over 3D detections computed elsewhere (Python, ROS, ...).
 // Reads newline-delimited JSON frames from a file or stdin, writes the final world model as JSON
-// and, optionally, the per-frame confirmed tracks in MOTChallenge format. Every input line is read
-// and tracked before anything is written, and the outputs replace what was there only once both
-// are written (docs/robustness.md).
+// and, optionally, the per-frame confirmed tracks in MOTChallenge format and the tracker's state,
+// from which a later run goes on (--state, --state-every, --resume). Every input line is read and
+// tracked before anything is written, and the outputs replace what was there only once all are
+// written (docs/robustness.md).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include <agrimot/agrimot.hpp>
 #include <agrimot/io/detection_frame_json.hpp>
 #include <agrimot/io/mot_txt.hpp>
+#include <agrimot/io/tracker_state_json.hpp>
 #include <agrimot/io/world_model_json.hpp>
 
 #include "../common/output_file.hpp"
@@ -30,6 +32,9 @@ struct Options {
   std::optional<std::string> cost;
   std::string out = "-";
   std::string mot;
+  std::string state;
+  std::size_t state_every = 0;
+  std::string resume;
 };
 
 agrimot::TrackerConfig make_config(const Options& o) {
@@ -111,7 +116,14 @@ int run(const Options& options) {
     if (!file) throw agrimot::ParseError(options.input, 0, "cannot open file");
     in = &file;
   }
-  agrimot::Tracker3d tracker(make_config(options));
+  // Resumed, the tracker goes on with the saved configuration, model, tracks and ids.
+  agrimot::Tracker3d tracker =
+      options.resume.empty() ? agrimot::Tracker3d(make_config(options))
+                             : agrimot::io::load_tracker_state<agrimot::Tracker3d>(options.resume);
+  const auto save_state = [&] {
+    agrimot_tools::write_output(options.state,
+                                agrimot::io::tracker_state_file_text(tracker.state()));
+  };
   std::vector<agrimot::io::MotRecord> mot;
   agrimot::FrameResult result;
   std::optional<std::int64_t> previous_frame;
@@ -127,6 +139,7 @@ int run(const Options& options) {
       tracker.step(frame.detections, frame.stamp, result);
       append_mot_records(frame, result, tracker, mot);
     });
+    if (options.state_every > 0 && tracker.frame() % options.state_every == 0) save_state();
   }
   world_model.stage(agrimot::io::world_model_to_json(tracker.tracks()).dump(2) + "\n");
   if (mot_file) {
@@ -134,10 +147,16 @@ int run(const Options& options) {
     agrimot::io::write_mot_txt(text, mot);
     mot_file->stage(text.str());
   }
-  // Both or neither: an interruption waits for the two renames.
+  std::optional<agrimot_tools::OutputFile> state_file;
+  if (!options.state.empty()) {
+    state_file.emplace(options.state);
+    state_file->stage(agrimot::io::tracker_state_file_text(tracker.state()));
+  }
+  // All or none: an interruption waits for the renames.
   const auto lock = agrimot_tools::PendingOutputs::instance().hold();
   world_model.commit();
   if (mot_file) mot_file->commit();
+  if (state_file) state_file->commit();
   return 0;
 }
 
@@ -157,5 +176,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "innovation"}));
   app.add_option("--out", options.out, "World model JSON output; - for stdout");
   app.add_option("--mot", options.mot, "MOTChallenge output of the confirmed tracks per frame");
+  auto* state = app.add_option("--state", options.state,
+                               "Tracker state file written at the end (for --resume)");
+  app.add_option("--state-every", options.state_every,
+                 "Also write --state every N frames, so that a stopped run can go on")
+      ->check(CLI::PositiveNumber)
+      ->needs(state);
+  auto* resume = app.add_option("--resume", options.resume,
+                                "Go on from this tracker state file (its configuration is used)");
+  for (const char* setting : {"--preset", "--n-init", "--gate", "--cost"}) {
+    resume->excludes(app.get_option(setting));
+  }
   return agrimot_tools::tool_main("agrimot-track", app, argc, argv, [&] { return run(options); });
 }

@@ -372,3 +372,103 @@ TEST_CASE("agrimot-eval: huge frame numbers cost no memory and change no metric"
   CHECK(sparse.at("combined") == dense.at("combined"));
   CHECK(dense.at("combined").at("HOTA").get<double>() > 0.5);
 }
+
+namespace {
+
+/// Frame `frame` with fruit at x = 0, 0.2, ... (one fewer every third frame) and clutter.
+std::string fruit_frame(int frame) {
+  std::string line = R"({"frame": )" + std::to_string(frame) + R"(, "stamp": )" +
+                     std::to_string(0.5 * frame) + R"(, "detections": [)";
+  const int count = frame % 3 == 0 ? 4 : 5;
+  for (int i = 0; i < count; ++i) {
+    if (i > 0) line += ", ";
+    line += R"({"mean": [)" + std::to_string(0.2 * i + 0.001 * frame) +
+            R"(, 0.5, 1.0], "cov": [1e-4, 0, 0, 0, 1e-4, 0, 0, 0, 1e-4], "box": [1, 2, 3, 4]})";
+  }
+  if (frame % 4 == 0) {
+    line += R"(, {"mean": [5, 5, 5], "cov": [1e-4, 0, 0, 0, 1e-4, 0, 0, 0, 1e-4]})";
+  }
+  return line + "]}\n";
+}
+
+std::string frames(int first, int last) {
+  std::string text;
+  for (int f = first; f <= last; ++f) text += fruit_frame(f);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("agrimot-track --resume gives the world model of a run that never stopped", "[tools]") {
+  ScratchDir dir("tool_contract");
+  write_text(dir / "all.ndjson", frames(1, 12));
+  write_text(dir / "first.ndjson", frames(1, 5));
+  write_text(dir / "rest.ndjson", frames(6, 12));
+  const auto track = [&](const std::string& args) {
+    const auto r = run_command(AGRIMOT_TRACK_EXE, args, dir);
+    INFO(r.error_output);
+    REQUIRE(r.exit_code == 0);
+  };
+  const std::string preset = " --preset recommended --n-init 1";
+  track((dir / "all.ndjson").string() + preset + " --out " + (dir / "all.json").string());
+  track((dir / "first.ndjson").string() + preset + " --out " + (dir / "first.json").string() +
+        " --state " + (dir / "state.json").string());
+  track((dir / "rest.ndjson").string() + " --resume " + (dir / "state.json").string() + " --out " +
+        (dir / "resumed.json").string());
+  const std::string all = read_text(dir / "all.json");
+  CHECK(nlohmann::json::parse(all).at("tracks").size() >= 5);
+  CHECK(read_text(dir / "resumed.json") == all);
+  // The configuration is the state's: giving one as well is an error.
+  CHECK(run_command(AGRIMOT_TRACK_EXE,
+                    (dir / "rest.ndjson").string() + " --resume " + (dir / "state.json").string() +
+                        " --preset paper",
+                    dir)
+            .exit_code == 2);
+}
+
+TEST_CASE("agrimot-track --state-every: a run stopped by a bad line goes on from its last state",
+          "[tools]") {
+  ScratchDir dir("tool_contract");
+  write_text(dir / "all.ndjson", frames(1, 9));
+  write_text(dir / "broken.ndjson", frames(1, 6) + "{not json\n" + frames(7, 9));
+  write_text(dir / "rest.ndjson", frames(7, 9));
+  REQUIRE(run_command(AGRIMOT_TRACK_EXE,
+                      (dir / "all.ndjson").string() + " --out " + (dir / "all.json").string(), dir)
+              .exit_code == 0);
+  const auto broken =
+      run_command(AGRIMOT_TRACK_EXE,
+                  (dir / "broken.ndjson").string() + " --state " + (dir / "state.json").string() +
+                      " --state-every 3 --out " + (dir / "never.json").string(),
+                  dir);
+  CHECK(broken.exit_code == 2);
+  CHECK_FALSE(fs::exists(dir / "never.json"));
+  // The state of frame 6, the last multiple of 3 before the bad line.
+  CHECK(nlohmann::json::parse(read_text(dir / "state.json")).at("frame") == 6);
+  REQUIRE(run_command(AGRIMOT_TRACK_EXE,
+                      (dir / "rest.ndjson").string() + " --resume " +
+                          (dir / "state.json").string() + " --out " +
+                          (dir / "resumed.json").string(),
+                      dir)
+              .exit_code == 0);
+  CHECK(read_text(dir / "resumed.json") == read_text(dir / "all.json"));
+}
+
+TEST_CASE("agrimot-track --resume names a state file that is corrupted", "[tools]") {
+  ScratchDir dir("tool_contract");
+  write_text(dir / "in.ndjson", frames(1, 3));
+  REQUIRE(run_command(AGRIMOT_TRACK_EXE,
+                      (dir / "in.ndjson").string() + " --state " + (dir / "state.json").string() +
+                          " --out " + (dir / "wm.json").string(),
+                      dir)
+              .exit_code == 0);
+  std::string text = read_text(dir / "state.json");
+  text[text.size() / 2] = text[text.size() / 2] == '1' ? '2' : '1';
+  write_text(dir / "state.json", text);
+  const auto r =
+      run_command(AGRIMOT_TRACK_EXE,
+                  (dir / "in.ndjson").string() + " --resume " + (dir / "state.json").string() +
+                      " --out " + (dir / "wm.json").string(),
+                  dir);
+  CHECK(r.exit_code == 2);
+  CHECK(r.error_output.find("agrimot-track: " + (dir / "state.json").string() + ": ") == 0);
+}

@@ -325,12 +325,19 @@ inline void write_file_atomically(const std::string& path, const std::string& te
 
 }  // namespace detail
 
+/// The text of the state file of `state`: what save_tracker_state writes, for a caller that
+/// writes its files its own way (agrimot-track does, to keep its outputs' contract).
+template <class Model>
+std::string tracker_state_file_text(const TrackerState<Model>& state) {
+  return detail::tracker_state_text(state);
+}
+
 /// Writes `state` to the file at `path` ("agrimot-tracker-state" version 1), atomically: the
 /// previous file at `path`, if any, stays whole until the new one is complete on disk. Throws
 /// Error naming the path when the file cannot be written.
 template <class Model>
 void save_tracker_state(const std::string& path, const TrackerState<Model>& state) {
-  detail::write_file_atomically(path, detail::tracker_state_text(state));
+  detail::write_file_atomically(path, tracker_state_file_text(state));
 }
 
 /// Writes tracker.state() to the file at `path`, as above: e.g. after each frame, so that a
