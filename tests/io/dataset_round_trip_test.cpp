@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../same_bits.hpp"
 #include "../tool_runner.hpp"
 #include "agrimot/io/dataset.hpp"
 #include "agrimot/io/mot_txt.hpp"
@@ -25,8 +26,7 @@ using agrimot::test::SmallSequence;
 
 namespace {
 
-/// Bit-equal floats, so NaN matches NaN and 0.1f matches only itself.
-bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using agrimot::test::same_bits;
 
 void check_same_sequence(const Sequence& a, const Sequence& b) {
   CHECK(a.name == b.name);

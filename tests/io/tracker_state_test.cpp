@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "../same_bits.hpp"
 #include "../tool_runner.hpp"
 #include "agrimot/io/tracker_state_json.hpp"
 #include "agrimot/sim/camera_path.hpp"
@@ -25,16 +26,7 @@ namespace tracker_state_test {
 
 using agrimot::FrameResult;
 
-template <class Scalar>
-bool same_bits(Scalar a, Scalar b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-template <class Derived>
-bool same_bits(const Eigen::MatrixBase<Derived>& a, const Eigen::MatrixBase<Derived>& b) {
-  return std::memcmp(a.derived().data(), b.derived().data(),
-                     sizeof(typename Derived::Scalar) * static_cast<std::size_t>(a.size())) == 0;
-}
+using agrimot::test::same_bits;
 
 /// Whether two tracks are the same, to the last bit.
 template <class TrackType>

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "../same_bits.hpp"
 #include "agrimot/track/tracker.hpp"
 
 namespace all_or_nothing {
@@ -16,19 +17,7 @@ namespace all_or_nothing {
 using agrimot::FrameResult;
 using agrimot::TrackStatus;
 
-/// Whether two numbers have the same bits (NaNs and signed zeros included).
-template <class Scalar>
-bool same_bits(Scalar a, Scalar b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-template <class Derived>
-bool same_bits(const Eigen::MatrixBase<Derived>& a, const Eigen::MatrixBase<Derived>& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    if (!same_bits(a.derived().data()[i], b.derived().data()[i])) return false;
-  }
-  return true;
-}
+using agrimot::test::same_bits;
 
 /// Checks that two trackers show the same world model to the last bit.
 template <class TrackerType>

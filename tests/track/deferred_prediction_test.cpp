@@ -10,6 +10,7 @@
 
 #include <agrimot/filter/kalman.hpp>
 #include <agrimot/track/detail/deferred_prediction.hpp>
+#include "../same_bits.hpp"
 
 using agrimot::detail::repeated_sum;
 
@@ -21,10 +22,7 @@ Scalar loop_sum(Scalar s, Scalar q, std::int64_t k) {
   return s;
 }
 
-template <class Scalar>
-bool same_bits(Scalar a, Scalar b) {
-  return std::memcmp(&a, &b, sizeof(Scalar)) == 0;
-}
+using agrimot::test::same_bits;
 
 template <class Scalar>
 void check_random_sums(std::uint64_t seed, int cases, std::int64_t max_steps) {
