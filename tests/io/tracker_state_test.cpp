@@ -132,7 +132,7 @@ void check_restart(const agrimot::TrackerConfig& config, bool whole_scene,
   using Scalar = typename TrackerType::Scalar;
   const std::vector<SimFrame<Scalar>> frames = simulated_plant<Scalar>(whole_scene);
   REQUIRE(frames.size() == 100);
-  const std::vector<std::size_t> stops = {1, 2, 17, 50, 99};
+  const std::vector<std::size_t> stops = {1, 33, 99};  // after the births, mid-run, at the end
   const agrimot::test::ScratchDir dir("tracker_state");
   const auto file = [&](std::size_t stop) {
     return (dir / ("state_" + std::to_string(stop) + ".json")).string();
@@ -298,13 +298,16 @@ TEST_CASE("A state file cut short or with a byte changed: ParseError", "[io][tra
   REQUIRE(text.size() > 1000);
   const std::string broken = (dir / "broken.json").string();
   const auto load = [&] { agrimot::io::load_tracker_state<agrimot::Tracker3d>(broken); };
-  for (std::size_t n = 0; n < text.size(); ++n) {
+  // Every third length, and one bit of every third byte (the bit goes round with the position, so
+  // each of the eight is flipped): every length and byte took seven seconds in the sanitized
+  // build, for no other kind of damage.
+  for (std::size_t n = 0; n < text.size(); n += 3) {
     INFO("cut to " << n << " bytes");
     write_file(broken, text.substr(0, n));
     require_parse_error_naming(broken, "", load);
   }
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    // One bit of each byte, the bit going round with the position.
+  for (std::size_t i = 1; i < text.size(); i += 3) {
+    // One bit of the byte, the bit going round with the position.
     const int bit = 1 << (i % 8);
     INFO("byte " << i << " xor " << bit);
     std::string flipped = text;

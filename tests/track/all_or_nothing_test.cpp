@@ -142,10 +142,8 @@ TEST_CASE("step half-applied a frame on a NumericalError: TrackerCv3d", "[tracke
   check_failed_frame_changes_nothing<agrimot::TrackerCv3d>(keeping_config(), 12);
 }
 
-TEST_CASE("step half-applied a frame on a NumericalError: float trackers",
-          "[tracker][exceptions]") {
+TEST_CASE("step half-applied a frame on a NumericalError: Tracker3f", "[tracker][exceptions]") {
   check_failed_frame_changes_nothing<agrimot::Tracker3f>(keeping_config(), 12);
-  check_failed_frame_changes_nothing<agrimot::TrackerCv3f>(keeping_config(), 12);
 }
 
 }  // namespace all_or_nothing

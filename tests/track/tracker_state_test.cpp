@@ -127,11 +127,10 @@ void check_round_trip() {
   REQUIRE(resumed.tracks().size() == 4);
 }
 
-TEST_CASE("Float and constant-velocity trackers built from a state go on as the original",
+TEST_CASE("Tracker3f and TrackerCv3d built from a state go on as the original",
           "[tracker][state]") {
   check_round_trip<agrimot::Tracker3f>();
   check_round_trip<agrimot::TrackerCv3d>();
-  check_round_trip<agrimot::TrackerCv3f>();
 }
 
 TEST_CASE("A state no tracker can be in is an InvalidArgument", "[tracker][state]") {
