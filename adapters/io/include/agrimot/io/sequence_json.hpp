@@ -158,8 +158,9 @@ inline const char* file_name_problem(const std::string& name) {
   if (name.size() > 255) return "must be at most 255 bytes long";
   for (const char c : name) {
     if (c == '/' || c == '\\') return "must not hold / or \\";
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
       return "must not hold control characters";
+    }
   }
   return nullptr;
 }
