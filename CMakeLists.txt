@@ -29,10 +29,14 @@ option(AGRIMOT_WARNINGS_AS_ERRORS "Build the project's own code with -Werror" ${
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AgrimotDependencies)
 include(AgrimotTargets)
+include(AgrimotPython)
 
 # The examples come first: the tests of the tools and of the experiment driver use their targets.
 if(AGRIMOT_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(AGRIMOT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(AGRIMOT_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,23 @@
+"""agrimot: 3D multi-object tracking world models for agro-food robots, from numpy.
+
+The package wraps agrimot's C++ core (the extension ``agrimot._agrimot``). Every error it raises
+derives from :class:`agrimot.Error`; :class:`agrimot.InvalidArgument` and
+:class:`agrimot.ParseError` are also :class:`ValueError`, :class:`agrimot.NumericalError` is also
+:class:`ArithmeticError`.
+"""
+
+from ._agrimot import (
+    Error,
+    InvalidArgument,
+    NumericalError,
+    ParseError,
+    __version__,
+)
+
+__all__ = [
+    "Error",
+    "InvalidArgument",
+    "NumericalError",
+    "ParseError",
+    "__version__",
+]

@@ -1,0 +1,12 @@
+#pragma once
+/// \file
+/// The parts of the `agrimot._agrimot` extension: each binds one layer of the library into the
+/// module, and module.cpp calls them in order.
+#include <pybind11/pybind11.h>
+
+namespace agrimot_python {
+
+/// agrimot.Error and its subclasses, and the translation of every agrimot::Error into them.
+void bind_errors(pybind11::module_& m);
+
+}  // namespace agrimot_python
