@@ -7,8 +7,11 @@
 #include <pybind11/pybind11.h>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
+#include <new>
 #include <string>
+#include <vector>
 #include "agrimot/core/error.hpp"
 
 namespace agrimot_python {
@@ -41,7 +44,9 @@ inline Float64Array as_float64(py::handle obj, const char* name) {
     throw py::type_error(std::string(name) + " must hold real numbers (bool, int or float up to " +
                          "64 bits), not dtype " + std::string(py::str(a.dtype())));
   }
-  return Float64Array::ensure(a);
+  Float64Array out = Float64Array::ensure(a);
+  if (!out) throw std::bad_alloc();  // the only way a real array fails to convert; MemoryError
+  return out;
 }
 
 /// Checks that `a` has the given shape; -1 accepts any extent in that axis.
@@ -58,8 +63,8 @@ inline void require_shape(const py::array& a, const char* name,
   }
   expected += shape.size() == 1 ? ",)" : ")";
   if (!ok) {
-    throw agrimot::InvalidArgument(std::string(name) + " must have shape " + expected +
-                                   ", not " + shape_text(a));
+    throw agrimot::InvalidArgument(std::string(name) + " must have shape " + expected + ", not " +
+                                   shape_text(a));
   }
 }
 
@@ -72,6 +77,38 @@ inline void require_finite(const Float64Array& a, const char* name) {
                                      std::to_string(p[i]) + ")");
     }
   }
+}
+
+/// `obj` as a C-contiguous int64 array: no copy when it already is one, else numpy's cast of a bool
+/// or integer array (unsigned values above 2^63 - 1 raise InvalidArgument); an empty array of any
+/// dtype (numpy makes [] float64) is an empty int64 array. Raises TypeError for any other dtype
+/// (floats included: a count or label is never rounded silently).
+inline py::array_t<std::int64_t, py::array::c_style> as_int64(py::handle obj, const char* name) {
+  py::array a = py::array::ensure(obj);
+  if (!a) {
+    throw py::type_error(std::string(name) + " must be an array of integers");
+  }
+  const char kind = a.dtype().kind();
+  if (a.size() == 0 && kind != 'b' && kind != 'i' && kind != 'u') {
+    // An empty list becomes a float64 array in numpy: no value to reject.
+    return py::array_t<std::int64_t, py::array::c_style>(
+        std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
+  }
+  if (kind != 'b' && kind != 'i' && kind != 'u') {
+    throw py::type_error(std::string(name) + " must hold integers (bool or int), not dtype " +
+                         std::string(py::str(a.dtype())));
+  }
+  if (kind == 'u' && a.itemsize() == 8 && a.size() > 0) {
+    const py::object largest = a.attr("max")();
+    if (largest.cast<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+      throw agrimot::InvalidArgument(std::string(name) + " holds a value above 2^63 - 1");
+    }
+  }
+  // numpy does not count uint64 -> int64 as a safe cast; the values were checked above.
+  const py::array cast = a.attr("astype")("int64", py::arg("order") = "C");
+  auto out = py::array_t<std::int64_t, py::array::c_style>::ensure(cast);
+  if (!out) throw std::bad_alloc();
+  return out;
 }
 
 }  // namespace agrimot_python
