@@ -14,10 +14,29 @@ from ._agrimot import (
     __version__,
 )
 
+# --- perception ---
+from ._agrimot import (
+    LiftResult,
+    PinholeCamera,
+    SphereFit,
+    depth_to_cloud,
+    fit_sphere,
+    lift,
+    lift_config,
+)
+
 __all__ = [
     "Error",
     "InvalidArgument",
     "NumericalError",
     "ParseError",
     "__version__",
+    # --- perception ---
+    "LiftResult",
+    "PinholeCamera",
+    "SphereFit",
+    "depth_to_cloud",
+    "fit_sphere",
+    "lift",
+    "lift_config",
 ]

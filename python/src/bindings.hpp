@@ -9,4 +9,8 @@ namespace agrimot_python {
 /// agrimot.Error and its subclasses, and the translation of every agrimot::Error into them.
 void bind_errors(pybind11::module_& m);
 
+/// agrimot.lift (Algorithm 1), agrimot.lift_config, agrimot.fit_sphere, agrimot.PinholeCamera and
+/// agrimot.depth_to_cloud.
+void bind_perception(pybind11::module_& m);
+
 }  // namespace agrimot_python
