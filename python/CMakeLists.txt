@@ -19,7 +19,9 @@ pybind11_add_module(agrimot_python MODULE
   src/lift.cpp
   src/perception_inputs.cpp
   src/mask_inputs.cpp
-  src/lift_options.cpp)
+  src/lift_options.cpp
+  src/metrics.cpp
+  src/mot_input.cpp)
 target_link_libraries(agrimot_python PRIVATE agrimot::agrimot agrimot::io agrimot_warnings)
 set_target_properties(agrimot_python PROPERTIES
   OUTPUT_NAME _agrimot

@@ -19,10 +19,14 @@ from ._agrimot import (
     LiftResult,
     PinholeCamera,
     SphereFit,
+    count_errors,
     depth_to_cloud,
+    evaluate_mot,
+    evaluate_mot_sequences,
     fit_sphere,
     lift,
     lift_config,
+    seen_object_counts,
 )
 
 __all__ = [
@@ -35,8 +39,12 @@ __all__ = [
     "LiftResult",
     "PinholeCamera",
     "SphereFit",
+    "count_errors",
     "depth_to_cloud",
+    "evaluate_mot",
+    "evaluate_mot_sequences",
     "fit_sphere",
     "lift",
     "lift_config",
+    "seen_object_counts",
 ]

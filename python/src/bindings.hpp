@@ -13,4 +13,8 @@ void bind_errors(pybind11::module_& m);
 /// agrimot.depth_to_cloud.
 void bind_perception(pybind11::module_& m);
 
+/// agrimot.evaluate_mot, agrimot.evaluate_mot_sequences, agrimot.count_errors and
+/// agrimot.seen_object_counts.
+void bind_metrics(pybind11::module_& m);
+
 }  // namespace agrimot_python
