@@ -8,6 +8,12 @@ if(NOT AGRIMOT_WITH_IO)
                       "install nlohmann-json3-dev (or -DAGRIMOT_BUILD_PYTHON=OFF)")
 endif()
 
+if(NOT AGRIMOT_WITH_SIM)
+  message(FATAL_ERROR "agrimot: the Python package's simulated frames (agrimot.simulate_plant) need "
+                      "agrimot::sim; configure with -DAGRIMOT_WITH_SIM=ON (it needs no library) "
+                      "(or -DAGRIMOT_BUILD_PYTHON=OFF)")
+endif()
+
 set(AGRIMOT_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/agrimot")
 
 pybind11_add_module(agrimot_python MODULE
@@ -21,8 +27,10 @@ pybind11_add_module(agrimot_python MODULE
   src/mask_inputs.cpp
   src/lift_options.cpp
   src/metrics.cpp
-  src/mot_input.cpp)
-target_link_libraries(agrimot_python PRIVATE agrimot::agrimot agrimot::io agrimot_warnings)
+  src/mot_input.cpp
+  src/simulation.cpp)
+target_link_libraries(agrimot_python PRIVATE agrimot::agrimot agrimot::io agrimot::sim
+                                             agrimot_warnings)
 set_target_properties(agrimot_python PROPERTIES
   OUTPUT_NAME _agrimot
   LIBRARY_OUTPUT_DIRECTORY "${AGRIMOT_PYTHON_PACKAGE_DIR}"

@@ -18,6 +18,8 @@ from ._agrimot import (
 from ._agrimot import (
     LiftResult,
     PinholeCamera,
+    SimulatedFrame,
+    SimulatedPlant,
     SphereFit,
     count_errors,
     depth_to_cloud,
@@ -27,6 +29,7 @@ from ._agrimot import (
     lift,
     lift_config,
     seen_object_counts,
+    simulate_plant,
 )
 
 __all__ = [
@@ -38,6 +41,8 @@ __all__ = [
     # --- perception ---
     "LiftResult",
     "PinholeCamera",
+    "SimulatedFrame",
+    "SimulatedPlant",
     "SphereFit",
     "count_errors",
     "depth_to_cloud",
@@ -47,4 +52,5 @@ __all__ = [
     "lift",
     "lift_config",
     "seen_object_counts",
+    "simulate_plant",
 ]

@@ -17,4 +17,8 @@ void bind_perception(pybind11::module_& m);
 /// agrimot.seen_object_counts.
 void bind_metrics(pybind11::module_& m);
 
+/// agrimot.simulate_plant and its SimulatedPlant and SimulatedFrame; after bind_perception (it
+/// returns agrimot.PinholeCamera objects).
+void bind_simulation(pybind11::module_& m);
+
 }  // namespace agrimot_python

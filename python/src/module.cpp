@@ -9,4 +9,5 @@ PYBIND11_MODULE(_agrimot, m) {
   agrimot_python::bind_errors(m);
   agrimot_python::bind_perception(m);
   agrimot_python::bind_metrics(m);
+  agrimot_python::bind_simulation(m);
 }
