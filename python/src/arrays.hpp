@@ -79,32 +79,44 @@ inline void require_finite(const Float64Array& a, const char* name) {
   }
 }
 
-/// `obj` as a C-contiguous int64 array: no copy when it already is one, else numpy's cast of a bool
-/// or integer array (unsigned values above 2^63 - 1 raise InvalidArgument); an empty array of any
-/// dtype (numpy makes [] float64) is an empty int64 array. Raises TypeError for any other dtype
-/// (floats included: a count or label is never rounded silently).
+/// `obj` as a C-contiguous int64 array of whole numbers: numpy's cast of a bool or integer array,
+/// or of a float array whose every value is a whole number in the range of int64 (labels and
+/// counts often come as floats; they are never rounded: 1.5 raises InvalidArgument, as do NaN and
+/// unsigned values above 2^63 - 1). An empty array of any dtype (numpy makes [] float64) is an
+/// empty int64 array. Raises TypeError for any other dtype (complex, object, str, ...).
 inline py::array_t<std::int64_t, py::array::c_style> as_int64(py::handle obj, const char* name) {
   py::array a = py::array::ensure(obj);
   if (!a) {
     throw py::type_error(std::string(name) + " must be an array of integers");
   }
   const char kind = a.dtype().kind();
-  if (a.size() == 0 && kind != 'b' && kind != 'i' && kind != 'u') {
-    // An empty list becomes a float64 array in numpy: no value to reject.
+  const bool integer = kind == 'b' || kind == 'i' || kind == 'u';
+  if (a.size() == 0 && !integer) {
     return py::array_t<std::int64_t, py::array::c_style>(
         std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
   }
-  if (kind != 'b' && kind != 'i' && kind != 'u') {
-    throw py::type_error(std::string(name) + " must hold integers (bool or int), not dtype " +
-                         std::string(py::str(a.dtype())));
+  if (kind == 'f') {
+    const Float64Array v = as_float64(a, name);
+    constexpr double bound = 9223372036854775808.0;  // 2^63
+    for (py::ssize_t i = 0; i < v.size(); ++i) {
+      const double x = v.data()[i];
+      if (!(x >= -bound && x < bound) || x != std::floor(x)) {
+        throw agrimot::InvalidArgument(std::string(name) + " holds " + std::to_string(x) +
+                                       ", not a whole number in the range of int64");
+      }
+    }
+  } else if (!integer) {
+    throw py::type_error(std::string(name) + " must hold integers (bool, int, or whole-number " +
+                         "floats), not dtype " + std::string(py::str(a.dtype())));
   }
-  if (kind == 'u' && a.itemsize() == 8 && a.size() > 0) {
+  if (kind == 'u' && a.itemsize() == 8) {
     const py::object largest = a.attr("max")();
     if (largest.cast<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
       throw agrimot::InvalidArgument(std::string(name) + " holds a value above 2^63 - 1");
     }
   }
-  // numpy does not count uint64 -> int64 as a safe cast; the values were checked above.
+  // numpy does not count uint64 -> int64 or float -> int64 as safe casts; the values were checked
+  // above.
   const py::array cast = a.attr("astype")("int64", py::arg("order") = "C");
   auto out = py::array_t<std::int64_t, py::array::c_style>::ensure(cast);
   if (!out) throw std::bad_alloc();

@@ -122,7 +122,7 @@ agrimot.InvalidArgument
           }));
   m.def(
       "depth_to_cloud",
-      [](py::handle depth, py::handle camera, double depth_scale) {
+      [](const py::object& depth, const py::object& camera, double depth_scale) {
         return depth_to_cloud(depth, camera, depth_scale);
       },
       py::arg("depth"), py::arg("camera"), py::kw_only(), py::arg("depth_scale") = 1.0, R"doc(

@@ -127,9 +127,10 @@ LiftOutput lift_output(const agrimot::LiftResult& r) {
 }
 
 /// agrimot.lift: every input converted and checked, then lift with the GIL released.
-LiftOutput lift_py(py::handle cloud, py::handle masks, py::handle boxes, py::handle scores,
-                   py::handle labels, py::handle pose, py::handle camera, double depth_scale,
-                   const std::string& preset, const py::kwargs& overrides) {
+LiftOutput lift_py(const py::object& cloud, const py::object& masks, const py::object& boxes,
+                   const py::object& scores, const py::object& labels, const py::object& pose,
+                   const py::object& camera, double depth_scale, const std::string& preset,
+                   const py::kwargs& overrides) {
   const agrimot::LiftConfig config = lift_config_from(preset, overrides);
   const Eigen::Isometry3d T = pose_from(pose, "pose");
   const std::vector<agrimot::Detection2d> detections =
@@ -210,7 +211,7 @@ boxes : array_like, shape (K, 4), optional
 scores : array_like, shape (K,), optional
     Detector scores (default 1).
 labels : array_like of int, shape (K,), optional
-    Class labels (default 0).
+    Class labels (default 0): integers, or floats that are whole numbers.
 pose : array_like, shape (4, 4)
     Camera-to-robot transform T_rob_cam (rigid: rotation orthonormal to 1e-6, last row
     (0, 0, 0, 1)).
@@ -242,14 +243,15 @@ Raises
 ------
 agrimot.InvalidArgument
     For a wrong shape, masks of another size than the cloud, K differing among masks, boxes,
-    scores and labels, a non-finite score, box or pose, a pose that is not rigid, a malformed
+    scores and labels, a non-finite score, box or pose, a label that is not a whole number in
+    the range of int, a pose that is not rigid, a malformed
     RLE dict or count list, a setting out of its domain, an image beyond 2**26 pixels or masks
     beyond 2**28 pixels in all.
 agrimot.ParseError
     For a malformed COCO RLE counts string.
 TypeError
-    For a dtype that cannot be read (float masks, float labels, complex or object arrays), an
-    unknown setting or a setting of the wrong type.
+    For a dtype that cannot be read (float masks, complex or object arrays), an unknown setting
+    or a setting of the wrong type.
 )doc");
   m.def(
       "lift_config",

@@ -56,12 +56,12 @@ agrimot::MotResult evaluate_pair(py::handle gt, py::handle tracker) {
 }
 
 /// agrimot.evaluate_mot.
-py::dict evaluate_mot_py(py::handle gt, py::handle tracker) {
+py::dict evaluate_mot_py(const py::object& gt, const py::object& tracker) {
   return metrics_dict(evaluate_pair(gt, tracker));
 }
 
 /// agrimot.evaluate_mot_sequences: each pair in the order given, then all combined.
-py::dict evaluate_mot_sequences_py(py::handle sequences) {
+py::dict evaluate_mot_sequences_py(const py::object& sequences) {
   std::vector<std::pair<std::string, py::object>> pairs;
   if (py::isinstance<py::dict>(sequences)) {
     for (const auto& item : py::reinterpret_borrow<py::dict>(sequences)) {
@@ -97,7 +97,7 @@ py::dict evaluate_mot_sequences_py(py::handle sequences) {
 /// A (n,) array of counts as ints.
 std::vector<int> counts_of(py::handle counts, const char* name) {
   py::array a = py::array::ensure(counts);
-  if (!a) throw py::type_error(std::string(name) + " must be an array of integers");
+  if (!a) throw py::type_error(std::string(name) + " must be an array of counts");
   require_shape(a, name, {-1});
   const auto c = as_int64(a, name);
   std::vector<int> out(static_cast<std::size_t>(c.size()));
@@ -113,7 +113,7 @@ std::vector<int> counts_of(py::handle counts, const char* name) {
 }
 
 /// agrimot.count_errors.
-py::dict count_errors_py(py::handle actual, py::handle predicted) {
+py::dict count_errors_py(const py::object& actual, const py::object& predicted) {
   const agrimot::CountErrors e =
       agrimot::count_errors(counts_of(actual, "actual"), counts_of(predicted, "predicted"));
   py::dict out;
@@ -124,7 +124,7 @@ py::dict count_errors_py(py::handle actual, py::handle predicted) {
 }
 
 /// agrimot.seen_object_counts.
-py::array_t<std::int64_t> seen_object_counts_py(py::handle gt) {
+py::array_t<std::int64_t> seen_object_counts_py(const py::object& gt) {
   const agrimot::FrameBoxes boxes = ground_truth_frames(mot_source(gt, "gt"));
   const std::vector<int> counts = agrimot::seen_object_counts(boxes);
   py::array_t<std::int64_t> out(static_cast<py::ssize_t>(counts.size()));
@@ -204,7 +204,7 @@ The entries are frames of one sequence (agrimot.seen_object_counts gives A per f
 Parameters
 ----------
 actual, predicted : array_like of int, shape (n,)
-    Counts, >= 0.
+    Counts, >= 0: integers, or floats that are whole numbers.
 
 Returns
 -------
@@ -214,9 +214,10 @@ dict
 Raises
 ------
 agrimot.InvalidArgument
-    For lengths that differ, a negative count or one beyond 2**31 - 1, or not 1-D.
+    For lengths that differ, a count that is negative, beyond 2**31 - 1 or not a whole number,
+    or not 1-D.
 TypeError
-    For a dtype that is not integer.
+    For a dtype that is not real.
 )doc");
   m.def("seen_object_counts", &seen_object_counts_py, py::arg("gt"), R"doc(
 The actual count of every frame: the distinct ground-truth ids seen in frames 1 ... t.

@@ -147,7 +147,7 @@ SimulatedFrame frame_of(const SimulatedPlant& plant, py::ssize_t k) {
 
 /// agrimot.simulate_plant: the config checked and the greenhouse grown (GIL released).
 SimulatedPlant simulate_plant(std::uint64_t seed, int plant, int heights, int viewpoints,
-                              const std::string& detector, py::handle camera,
+                              const std::string& detector, const py::object& camera,
                               int min_visible_pixels, double max_range) {
   SimulationConfig c;
   c.seed = seed;

@@ -55,7 +55,7 @@ py::array_t<double> shaped(std::initializer_list<py::ssize_t> shape) {
 }
 
 /// agrimot.fit_sphere: the options and points checked, then the fit with the GIL released.
-FitResult fit_sphere_py(py::handle points, const std::string& residual, int max_iterations,
+FitResult fit_sphere_py(const py::object& points, const std::string& residual, int max_iterations,
                         double step_tolerance, double degeneracy_tolerance, bool ransac,
                         double inlier_threshold, int ransac_max_samples, double ransac_confidence,
                         double min_radius, double max_radius, std::uint64_t seed) {

@@ -277,13 +277,16 @@ def test_count_errors_by_hand():
 
 def test_count_errors_rejects_bad_counts():
     for actual, predicted in (([1, 2], [1]), ([-1], [1]), ([1], [-1]), ([[1]], [[1]]),
-                              ([2**40], [1]), (np.array([2**63], np.uint64), [1])):
+                              ([2**40], [1]), (np.array([2**63], np.uint64), [1]),
+                              ([1.5], [1]), ([np.nan], [1]), ([1e300], [1])):
         with pytest.raises(agrimot.InvalidArgument):
             agrimot.count_errors(actual, predicted)
     with pytest.raises(TypeError):
-        agrimot.count_errors([1.0], [1.0])
-    with pytest.raises(TypeError):
         agrimot.count_errors(["a"], [1])
+    with pytest.raises(TypeError):
+        agrimot.count_errors([1j], [1])
+    # Counts kept as floats are read as the integers they are.
+    assert agrimot.count_errors([4.0], np.array([3.0], np.float32)) == agrimot.count_errors([4], [3])
 
 
 def test_seen_object_counts_by_hand():

@@ -398,6 +398,9 @@ def test_outputs_follow_the_inputs_and_index_each_other():
     np.testing.assert_array_equal(r.boxes, boxes[1:])
     np.testing.assert_array_equal(r.scores, scores[1:])
     np.testing.assert_array_equal(r.labels, labels[1:])
+    # Whole-number float labels are read as the integers they are.
+    again = agrimot.lift(cloud, masks, boxes, scores, labels.astype(float), pose=T, roi=None)
+    np.testing.assert_array_equal(again.labels, labels[1:])
     assert r.labels.dtype == np.int64 and r.input_index.dtype == np.int64
     np.testing.assert_array_equal(r.means[0], r.means[2])
 
@@ -629,7 +632,7 @@ def test_bad_shapes_dtypes_and_counts_raise():
     with pytest.raises(TypeError):
         agrimot.lift(cloud.astype(complex), masks, pose=T)
     with pytest.raises(TypeError):
-        agrimot.lift(cloud, masks, labels=[1.0], pose=T)
+        agrimot.lift(cloud, masks, labels=[1j], pose=T)
     with pytest.raises(TypeError):
         agrimot.lift(cloud, masks)  # no pose
     with pytest.raises(agrimot.InvalidArgument):
@@ -644,7 +647,8 @@ def test_bad_shapes_dtypes_and_counts_raise():
         agrimot.lift(cloud, [masks[0][None]], pose=T)  # a list item of ndim 3
     for kwargs in ({"boxes": np.zeros((2, 4))}, {"boxes": np.zeros((1, 3))},
                    {"scores": np.ones(2)}, {"scores": np.ones((1, 1))},
-                   {"labels": np.zeros(0, int)}, {"labels": [2**40]},
+                   {"labels": np.zeros(0, int)}, {"labels": [2**40]}, {"labels": [1.5]},
+                   {"labels": [np.nan]},
                    {"scores": [np.nan]}, {"boxes": [[0, 0, np.inf, 1]]}):
         with pytest.raises(agrimot.InvalidArgument):
             agrimot.lift(cloud, masks, pose=T, **kwargs)
@@ -688,8 +692,10 @@ def test_malformed_rle_raises_and_never_crashes():
                 {"size": size, "counts": [[1, 2]]}):
         with pytest.raises(agrimot.InvalidArgument):
             agrimot.lift(cloud, [rle], pose=T)
-    with pytest.raises(TypeError):
+    with pytest.raises(agrimot.InvalidArgument):
         agrimot.lift(cloud, [{"size": size, "counts": [1.5, 2.5]}], pose=T)
+    with pytest.raises(TypeError):
+        agrimot.lift(cloud, [{"size": size, "counts": ["a", "b"]}], pose=T)
     with pytest.raises(agrimot.InvalidArgument, match="limit"):
         agrimot.lift(cloud, [{"size": [2**20, 2**20], "counts": [2**40]}], pose=T)
 
@@ -739,3 +745,51 @@ def test_lift_is_documented():
         assert "Parameters" in f.__doc__ and "Raises" in f.__doc__
     assert "Releases the GIL" in agrimot.lift.__doc__
     assert "Releases the GIL" in agrimot.fit_sphere.__doc__
+
+
+# --- the long calls release the GIL ---------------------------------------------------------------
+
+
+def main_thread_ticks_during(call):
+    """How often the main thread runs in the middle 40 % of `call` run by another thread: never
+    while `call` holds the GIL (it runs without yielding), often when it releases it."""
+    import threading
+    import time
+
+    span = {}
+
+    def work():
+        span["start"] = time.perf_counter()
+        call()
+        span["end"] = time.perf_counter()
+
+    ticks = []
+    thread = threading.Thread(target=work)
+    thread.start()
+    while thread.is_alive():
+        ticks.append(time.perf_counter())
+    thread.join()
+    d = span["end"] - span["start"]
+    return sum(span["start"] + 0.3 * d < t < span["end"] - 0.3 * d for t in ticks)
+
+
+def test_a_call_that_holds_the_gil_lets_no_other_thread_run():
+    values = np.random.default_rng(8).random(300_000).tolist()
+    assert main_thread_ticks_during(lambda: sorted(values)) == 0
+
+
+def test_lift_fit_sphere_evaluate_mot_and_rendering_release_the_gil():
+    rng = np.random.default_rng(9)
+    points = rng.normal(size=(300_000, 3))
+    assert main_thread_ticks_during(lambda: agrimot.fit_sphere(points)) > 0
+    plant = agrimot.simulate_plant(heights=5)
+    f = plant[40]
+    masks = np.concatenate([f.masks] * 6)
+    assert main_thread_ticks_during(lambda: agrimot.lift(f.cloud, masks, pose=f.pose)) > 0
+    big = agrimot.simulate_plant(heights=5, camera=plant.camera.scaled(2))
+    assert main_thread_ticks_during(lambda: big[40]) > 0
+    frames, objects = 1000, 40
+    gt = np.array([(t, i, 20.0 * i + 0.1 * t, 0, 15, 30) for t in range(1, frames + 1)
+                   for i in range(objects)])
+    tracker = gt + [0, 0, 3, 0, 0, 0]
+    assert main_thread_ticks_during(lambda: agrimot.evaluate_mot(gt, tracker)) > 0
