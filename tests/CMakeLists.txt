@@ -104,10 +104,11 @@ if(AGRIMOT_BUILD_DOCS_TESTS)
   add_subdirectory(docs)
 endif()
 
-# A user's program that includes every public header, at strict warnings as errors, in C++17 and
-# C++20: with GCC built optimised with NDEBUG, as a release build (the optimiser's warnings,
-# asserts compiled out) and run in C++17, checked with -fsyntax-only in C++20; with Clang checked
-# with -fsyntax-only in both, and clang-tidy on the same headers: tests/warnings/.
+# A user's program that includes every public header, at strict warnings as errors: with GCC in
+# C++17, built optimised with NDEBUG as a release build (the optimiser's warnings, asserts compiled
+# out) and run, and in C++20 checked with -fsyntax-only; with Clang in C++17, checked with
+# -fsyntax-only and by clang-tidy on the same headers: tests/warnings/. (Clang in C++20 as well
+# would repeat GCC's C++20 pass and Clang's C++17 one, for a tenth of the tests' time.)
 option(AGRIMOT_BUILD_WARNINGS_TESTS
   "Build every public header with GCC and Clang at strict warnings, and run clang-tidy on them" ON)
 set(all_components io sim opencv l515 abb)
@@ -143,12 +144,10 @@ elseif(AGRIMOT_BUILD_WARNINGS_TESTS)
         ${test_command})
   endfunction()
   agrimot_warnings_test(gcc "${AGRIMOT_GXX}" -DCMAKE_BUILD_TYPE=Release -DAGRIMOT_RUN_STANDARD=17)
-  # Clang in two projects, which ctest runs side by side: C++20, and C++17 with clang-tidy.
-  agrimot_warnings_test(clang "${AGRIMOT_CLANGXX}" -DAGRIMOT_CXX_STANDARDS=20)
   agrimot_warnings_test(clang_tidy "${AGRIMOT_CLANGXX}" -DAGRIMOT_CXX_STANDARDS=17
                         "-DAGRIMOT_CLANG_TIDY=${AGRIMOT_CLANG_TIDY}")
   # Among the longest tests: started first (see COST above).
-  set_tests_properties(warnings.gcc warnings.clang warnings.clang_tidy PROPERTIES COST 100)
+  set_tests_properties(warnings.gcc warnings.clang_tidy PROPERTIES COST 100)
 endif()
 
 option(AGRIMOT_BUILD_CONSUMER_TESTS "Build small projects against the package (install, FetchContent, add_subdirectory)" ON)
