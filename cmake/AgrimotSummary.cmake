@@ -15,4 +15,9 @@ if(agrimot_off STREQUAL "")
 endif()
 message(STATUS "agrimot ${PROJECT_VERSION}: components on: ${agrimot_on}; off:${agrimot_off}")
 message(STATUS "agrimot: tests ${AGRIMOT_BUILD_TESTS}, examples ${AGRIMOT_BUILD_EXAMPLES}, "
-               "benchmarks ${AGRIMOT_BUILD_BENCHMARKS}, install ${AGRIMOT_INSTALL}")
+               "benchmarks ${AGRIMOT_BUILD_BENCHMARKS}, python ${AGRIMOT_BUILD_PYTHON}, "
+               "install ${AGRIMOT_INSTALL}")
+if(AGRIMOT_BUILD_PYTHON)
+  message(STATUS "agrimot: Python package for ${Python3_EXECUTABLE} (${Python3_VERSION}), "
+                 "pybind11 ${pybind11_VERSION}")
+endif()

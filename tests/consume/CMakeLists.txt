@@ -55,3 +55,15 @@ agrimot_configure_failure_test(opencv_on_without_opencv "apt-get install libopen
   -DAGRIMOT_WITH_OPENCV=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON)
 agrimot_configure_failure_test(io_on_without_nlohmann "apt-get install nlohmann-json3-dev"
   -DAGRIMOT_WITH_IO=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON)
+agrimot_configure_failure_test(python_on_without_pybind11 "apt-get install pybind11-dev"
+  -DAGRIMOT_BUILD_PYTHON=ON -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON)
+
+# The Python package as installed: imported by the interpreter it was built for, from the prefix
+# (AGRIMOT_INSTALL_PYTHONDIR under it), with nothing of the build folder on its path.
+if(TARGET agrimot_python)
+  add_test(NAME consume.python
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/python_import.py" "${consume_prefix}")
+  set_tests_properties(consume.python PROPERTIES
+    FIXTURES_REQUIRED agrimot_installed
+    ENVIRONMENT "PYTHONPATH=${consume_prefix}/${AGRIMOT_INSTALL_PYTHONDIR};PYTHONDONTWRITEBYTECODE=1")
+endif()
