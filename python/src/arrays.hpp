@@ -8,8 +8,12 @@
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
+#include <limits>
 #include <string>
 #include "agrimot/core/error.hpp"
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
 
 namespace agrimot_python {
 
@@ -28,19 +32,31 @@ inline std::string shape_text(const py::array& a) {
   return text + (a.ndim() == 1 ? ",)" : ")");
 }
 
-/// `obj` as a C-contiguous float64 array: no copy when it already is one, else numpy's safe cast
-/// (bool, signed and unsigned integers, float16/32/64). Raises TypeError for any other dtype.
-inline Float64Array as_float64(py::handle obj, const char* name) {
+/// `obj` as a numpy array (no copy when it is one). Raises TypeError when numpy cannot make one.
+inline py::array as_array(py::handle obj, const char* name) {
   py::array a = py::array::ensure(obj);
   if (!a) {
     throw py::type_error(std::string(name) + " must be an array of numbers");
   }
+  return a;
+}
+
+/// Checks that `a` holds what numpy casts safely to float64 (bool, signed and unsigned integers,
+/// float16/32/64); raises TypeError for any other dtype (complex, object, str, float128, ...).
+inline void require_real_dtype(const py::array& a, const char* name) {
   const char kind = a.dtype().kind();
   const bool real = kind == 'b' || kind == 'i' || kind == 'u' || (kind == 'f' && a.itemsize() <= 8);
   if (!real) {
     throw py::type_error(std::string(name) + " must hold real numbers (bool, int or float up to " +
                          "64 bits), not dtype " + std::string(py::str(a.dtype())));
   }
+}
+
+/// `obj` as a C-contiguous float64 array: no copy when it already is one, else numpy's safe cast
+/// (bool, signed and unsigned integers, float16/32/64). Raises TypeError for any other dtype.
+inline Float64Array as_float64(py::handle obj, const char* name) {
+  py::array a = as_array(obj, name);
+  require_real_dtype(a, name);
   return Float64Array::ensure(a);
 }
 
@@ -58,8 +74,8 @@ inline void require_shape(const py::array& a, const char* name,
   }
   expected += shape.size() == 1 ? ",)" : ")";
   if (!ok) {
-    throw agrimot::InvalidArgument(std::string(name) + " must have shape " + expected +
-                                   ", not " + shape_text(a));
+    throw agrimot::InvalidArgument(std::string(name) + " must have shape " + expected + ", not " +
+                                   shape_text(a));
   }
 }
 
@@ -72,6 +88,52 @@ inline void require_finite(const Float64Array& a, const char* name) {
                                      std::to_string(p[i]) + ")");
     }
   }
+}
+
+/// Checks that a new array of `count` items of `itemsize` bytes would fit in the machine's
+/// physical memory, and raises MemoryError (as numpy does when it cannot allocate) before trying:
+/// a view claiming 2**40 elements (a stride-0 `as_strided`) is refused instead of being copied
+/// into memory the system may promise but cannot give.
+inline void require_allocatable(py::ssize_t count, std::size_t itemsize, const char* name) {
+  const auto items = static_cast<unsigned long long>(count);
+  unsigned long long limit = std::numeric_limits<unsigned long long>::max();
+#if defined(__unix__) || defined(__APPLE__)
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && page_size > 0) {
+    limit = static_cast<unsigned long long>(pages) * static_cast<unsigned long long>(page_size);
+  }
+#endif
+  if (items > limit / itemsize) {
+    const std::string message = name + std::string(" needs a copy of ") + std::to_string(items) +
+                                " items of " + std::to_string(itemsize) +
+                                " bytes, more than this machine's memory (" +
+                                std::to_string(limit >> 20) + " MiB)";
+    PyErr_SetString(PyExc_MemoryError, message.c_str());
+    throw py::error_already_set();
+  }
+}
+
+/// `obj` as a float64 array stored contiguously in C or in Fortran order: no copy when it already
+/// is either, else a copy in Fortran order when `fortran`, in C order otherwise (numpy's safe cast,
+/// as as_float64). Raises TypeError for other dtypes, MemoryError for a copy beyond memory.
+inline py::array as_float64_contiguous(py::handle obj, const char* name, bool fortran) {
+  py::array a = as_array(obj, name);
+  require_real_dtype(a, name);
+  const bool aligned = (a.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_) != 0;
+  if (aligned && (py::array_t<double, py::array::c_style>::check_(a) ||
+                  py::array_t<double, py::array::f_style>::check_(a))) {
+    return a;
+  }
+  require_allocatable(a.size(), sizeof(double), name);
+  using api = py::detail::npy_api;
+  const int order = fortran ? api::NPY_ARRAY_F_CONTIGUOUS_ : api::NPY_ARRAY_C_CONTIGUOUS_;
+  // PyArray_FromAny takes over the reference to the dtype.
+  PyObject* copy = api::get().PyArray_FromAny_(
+      a.ptr(), py::dtype::of<double>().release().ptr(), 0, 0,
+      api::NPY_ARRAY_ENSUREARRAY_ | api::NPY_ARRAY_ALIGNED_ | order, nullptr);
+  if (copy == nullptr) throw py::error_already_set();
+  return py::reinterpret_steal<py::array>(copy);
 }
 
 }  // namespace agrimot_python
