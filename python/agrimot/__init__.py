@@ -12,6 +12,8 @@ from ._agrimot import (
     NumericalError,
     ParseError,
     __version__,
+    linear_sum_assignment,
+    sparse_assignment,
 )
 
 __all__ = [
@@ -20,4 +22,6 @@ __all__ = [
     "NumericalError",
     "ParseError",
     "__version__",
+    "linear_sum_assignment",
+    "sparse_assignment",
 ]

@@ -9,4 +9,7 @@ namespace agrimot_python {
 /// agrimot.Error and its subclasses, and the translation of every agrimot::Error into them.
 void bind_errors(pybind11::module_& m);
 
+/// agrimot.linear_sum_assignment (scipy's drop-in) and agrimot.sparse_assignment.
+void bind_assignment(pybind11::module_& m);
+
 }  // namespace agrimot_python

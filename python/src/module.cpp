@@ -7,4 +7,5 @@ PYBIND11_MODULE(_agrimot, m) {
   m.doc() = "agrimot's C++ core: assignment, tracking, perception and evaluation.";
   m.attr("__version__") = AGRIMOT_VERSION_STRING;
   agrimot_python::bind_errors(m);
+  agrimot_python::bind_assignment(m);
 }
