@@ -114,11 +114,29 @@ inline void require_allocatable(py::ssize_t count, std::size_t itemsize, const c
   }
 }
 
+/// numpy's PyArray_FromAny(obj, float64, ...): an aligned float64 array contiguous in Fortran
+/// order when `fortran`, in C order otherwise. An array is cast safely (TypeError otherwise); a
+/// list or other sequence is read as float64 directly, numpy's error (ValueError for a ragged
+/// list or a string that is no number) propagating.
+inline py::array from_any_as_float64(py::handle obj, bool fortran) {
+  using api = py::detail::npy_api;
+  const int order = fortran ? api::NPY_ARRAY_F_CONTIGUOUS_ : api::NPY_ARRAY_C_CONTIGUOUS_;
+  // PyArray_FromAny takes over the reference to the dtype.
+  PyObject* a = api::get().PyArray_FromAny_(
+      obj.ptr(), py::dtype::of<double>().release().ptr(), 0, 0,
+      api::NPY_ARRAY_ENSUREARRAY_ | api::NPY_ARRAY_ALIGNED_ | order, nullptr);
+  if (a == nullptr) throw py::error_already_set();
+  return py::reinterpret_steal<py::array>(a);
+}
+
 /// `obj` as a float64 array stored contiguously in C or in Fortran order: no copy when it already
 /// is either, else a copy in Fortran order when `fortran`, in C order otherwise (numpy's safe cast,
-/// as as_float64). Raises TypeError for other dtypes, MemoryError for a copy beyond memory.
+/// as as_float64). A list is read by numpy as float64 directly, as scipy reads its inputs, so that
+/// Python ints beyond int64 are taken too. Raises TypeError for other dtypes, MemoryError for a
+/// copy beyond memory.
 inline py::array as_float64_contiguous(py::handle obj, const char* name, bool fortran) {
-  py::array a = as_array(obj, name);
+  if (!py::isinstance<py::array>(obj)) return from_any_as_float64(obj, false);
+  const auto a = py::reinterpret_borrow<py::array>(obj);
   require_real_dtype(a, name);
   const bool aligned = (a.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_) != 0;
   if (aligned && (py::array_t<double, py::array::c_style>::check_(a) ||
@@ -126,14 +144,7 @@ inline py::array as_float64_contiguous(py::handle obj, const char* name, bool fo
     return a;
   }
   require_allocatable(a.size(), sizeof(double), name);
-  using api = py::detail::npy_api;
-  const int order = fortran ? api::NPY_ARRAY_F_CONTIGUOUS_ : api::NPY_ARRAY_C_CONTIGUOUS_;
-  // PyArray_FromAny takes over the reference to the dtype.
-  PyObject* copy = api::get().PyArray_FromAny_(
-      a.ptr(), py::dtype::of<double>().release().ptr(), 0, 0,
-      api::NPY_ARRAY_ENSUREARRAY_ | api::NPY_ARRAY_ALIGNED_ | order, nullptr);
-  if (copy == nullptr) throw py::error_already_set();
-  return py::reinterpret_steal<py::array>(copy);
+  return from_any_as_float64(a, fortran);
 }
 
 }  // namespace agrimot_python

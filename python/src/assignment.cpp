@@ -142,7 +142,10 @@ py::tuple full_assignment_indices(const agrimot::Assignment& result, int rows, i
 
 py::tuple linear_sum_assignment(const py::object& cost_matrix, const py::object& maximize) {
   const bool maximise = truth(maximize);
-  const py::array given = as_array(cost_matrix, "cost_matrix");
+  // A list is read as float64 at once, as scipy reads it; an array is checked first.
+  const py::array given = py::isinstance<py::array>(cost_matrix)
+                              ? py::reinterpret_borrow<py::array>(cost_matrix)
+                              : from_any_as_float64(cost_matrix, false);
   if (given.ndim() != 2) {
     throw agrimot::InvalidArgument("linear_sum_assignment: expected a matrix (2-D array), got a " +
                                    std::to_string(given.ndim()) + "-D array of shape " +
@@ -260,7 +263,9 @@ SparseInput sparse_input(const py::object& rows, const py::object& cols, const p
   const py::object objects[3] = {rows, cols, costs};
   py::array arrays[3];
   for (int k = 0; k < 3; ++k) {
-    arrays[k] = as_array(objects[k], names[k]);
+    // A list of costs is read as float64 at once (Python ints beyond int64 too).
+    arrays[k] = k == 2 ? as_float64_contiguous(objects[k], names[k], false)
+                       : as_array(objects[k], names[k]);
     if (arrays[k].ndim() != 1) {
       throw agrimot::InvalidArgument(std::string("sparse_assignment: ") + names[k] +
                                      " must be a 1-D array, not one of shape " +

@@ -327,6 +327,25 @@ def test_dtypes_scipy_refuses_raise_type_error(cost):
             agrimot.linear_sum_assignment(cost)
 
 
+@pytest.mark.parametrize(
+    "cost",
+    [[[2**70, 1], [1, 1]], ((1, 2.5), (True, 4)), [[1.0, 2.0], [3.0]], [["a", "b"], ["c", "d"]],
+     [[1j, 2], [3, 4]], [[None, 1], [1, 1]], [[]], 5.0],
+    ids=["beyond int64", "tuples", "ragged", "str", "complex", "None", "empty", "scalar"])
+def test_lists_are_read_as_scipy_reads_them(cost):
+    # numpy reads a list as float64 directly (Python ints beyond int64 too) and raises its own
+    # error for what is no number; SciPy does the same, and so must we.
+    try:
+        expected = scipy_lsa(cost)
+    except (TypeError, ValueError) as e:
+        with pytest.raises(type(e)):
+            agrimot.linear_sum_assignment(cost)
+        return
+    row_ind, col_ind = agrimot.linear_sum_assignment(cost)
+    dense = np.array(cost, dtype=np.float64)
+    assert total(dense, row_ind, col_ind) == total(dense, *expected)
+
+
 def test_huge_sizes_raise_instead_of_crashing():
     zero = np.zeros(1)
     claims = np.lib.stride_tricks.as_strided(zero, shape=(2**20, 2**20), strides=(0, 0))
@@ -337,8 +356,6 @@ def test_huge_sizes_raise_instead_of_crashing():
     tall = np.lib.stride_tricks.as_strided(zero, shape=(2**31, 2), strides=(0, 0))
     with pytest.raises(agrimot.InvalidArgument, match="exceeds"):
         agrimot.linear_sum_assignment(tall)
-    with pytest.raises(TypeError):
-        agrimot.linear_sum_assignment([[1.0, 2.0], [3.0]])
 
 
 # --- linear_sum_assignment: the GIL and the docstrings -------------------------------------------
@@ -584,7 +601,8 @@ def test_sparse_shape_far_beyond_the_pairs():
      (([0], [0], [np.nan], (2, 2)), agrimot.InvalidArgument, "NaN"),
      (([0], [0], [-np.inf], (2, 2)), agrimot.InvalidArgument, "-inf"),
      (([0], [0], [1e301], (2, 2)), agrimot.InvalidArgument, "1e300"),
-     (([0], [0], [1j], (2, 2)), TypeError, "real numbers"),
+     (([0], [0], np.array([1j]), (2, 2)), TypeError, "real numbers"),
+     (([0], [0], [1j], (2, 2)), TypeError, "complex"),
      (([0], [0], [1.0]), TypeError, "scipy.sparse"),
      ((np.array([0], np.uint64), [2**63], [1.0], (2, 2)), None, None)])
 def test_sparse_bad_input_raises(args, error, message):
