@@ -320,11 +320,12 @@ def test_anything_but_a_matrix_raises_value_error_like_scipy(shape):
      np.zeros((2, 2), dtype="datetime64[s]")],
     ids=["complex", "object", "str", "longdouble", "datetime"])
 def test_dtypes_scipy_refuses_raise_type_error(cost):
-    if cost.dtype != np.longdouble or cost.dtype.itemsize > 8:
-        with pytest.raises(TypeError):
-            scipy_lsa(cost)
-        with pytest.raises(TypeError):
-            agrimot.linear_sum_assignment(cost)
+    if cost.dtype.kind == "f" and cost.dtype.itemsize <= 8:
+        pytest.skip("long double is double on this platform")
+    with pytest.raises(TypeError):
+        scipy_lsa(cost)
+    with pytest.raises(TypeError):
+        agrimot.linear_sum_assignment(cost)
 
 
 @pytest.mark.parametrize(
@@ -562,6 +563,12 @@ def test_sparse_index_and_cost_dtypes():
                                                          costs.astype(cost_dtype), (3, 2))
             # (0, 1) and (1, 0), 2 + 5: the only matching of two pairs.
             assert row_ind.tolist() == [0, 1] and col_ind.tolist() == [1, 0]
+    # Strided and reversed views of the same pairs, listed in the opposite order.
+    wide = np.zeros((3, 2))
+    wide[:, 0] = costs[::-1]
+    row_ind, col_ind = agrimot.sparse_assignment(r[::-1], np.repeat(c, 2)[::-2], wide[:, 0],
+                                                 (3, 2))
+    assert row_ind.tolist() == [0, 1] and col_ind.tolist() == [1, 0]
     row_ind, col_ind = agrimot.sparse_assignment([], [], [], (4, 4))
     assert row_ind.dtype == col_ind.dtype == np.int64 and row_ind.size == 0
     row_ind, col_ind = agrimot.sparse_assignment(r, c, costs, np.array([3, 2]))
