@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../same_bits.hpp"
+#include "../same_world.hpp"
 #include "../tool_runner.hpp"
 #include "agrimot/io/tracker_state_json.hpp"
 #include "agrimot/sim/camera_path.hpp"
@@ -26,37 +27,9 @@ namespace tracker_state_test {
 
 using agrimot::FrameResult;
 
+using agrimot::test::require_same_result;
+using agrimot::test::require_same_tracks;
 using agrimot::test::same_bits;
-
-/// Whether two tracks are the same, to the last bit.
-template <class TrackType>
-bool same_track(const TrackType& a, const TrackType& b) {
-  return a.id() == b.id() && a.status() == b.status() &&
-         same_bits(a.state().mean, b.state().mean) && same_bits(a.state().cov, b.state().cov) &&
-         a.label() == b.label() && same_bits(a.score(), b.score()) &&
-         same_bits(a.box().x, b.box().x) && same_bits(a.box().y, b.box().y) &&
-         same_bits(a.box().w, b.box().w) && same_bits(a.box().h, b.box().h) &&
-         a.hits() == b.hits() && a.consecutive_hits() == b.consecutive_hits() &&
-         a.misses() == b.misses() && a.age() == b.age() && a.last_frame() == b.last_frame();
-}
-
-/// Checks that two world models are the same, to the last bit; names the first track that is
-/// not (one check per world model: these run over thousands of them).
-template <class TrackType>
-void require_same_tracks(const std::vector<TrackType>& a, const std::vector<TrackType>& b) {
-  REQUIRE(a.size() == b.size());
-  std::size_t i = 0;
-  while (i < a.size() && same_track(a[i], b[i])) ++i;
-  const agrimot::TrackId first_different = i < a.size() ? a[i].id() : 0;
-  REQUIRE(first_different == 0);
-}
-
-void require_same_result(const FrameResult& a, const FrameResult& b) {
-  REQUIRE(a.frame == b.frame);
-  REQUIRE(a.detection_track == b.detection_track);
-  REQUIRE(a.births == b.births);
-  REQUIRE(a.removals == b.removals);
-}
 
 /// One frame of a simulated recording: its stamp and detections.
 template <class Scalar>

@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "../same_bits.hpp"
+#include "../same_world.hpp"
 #include "agrimot/track/tracker.hpp"
 
 namespace all_or_nothing {
@@ -17,40 +17,8 @@ namespace all_or_nothing {
 using agrimot::FrameResult;
 using agrimot::TrackStatus;
 
-using agrimot::test::same_bits;
-
-/// Checks that two trackers show the same world model to the last bit.
-template <class TrackerType>
-void require_same_world(const TrackerType& a, const TrackerType& b) {
-  REQUIRE(a.frame() == b.frame());
-  REQUIRE(a.confirmed_count() == b.confirmed_count());
-  const auto& ta = a.tracks();
-  const auto& tb = b.tracks();
-  REQUIRE(ta.size() == tb.size());
-  for (std::size_t i = 0; i < ta.size(); ++i) {
-    INFO("track " << ta[i].id());
-    REQUIRE(ta[i].id() == tb[i].id());
-    REQUIRE(ta[i].status() == tb[i].status());
-    REQUIRE(same_bits(ta[i].state().mean, tb[i].state().mean));
-    REQUIRE(same_bits(ta[i].state().cov, tb[i].state().cov));
-    REQUIRE(ta[i].label() == tb[i].label());
-    REQUIRE(same_bits(ta[i].score(), tb[i].score()));
-    REQUIRE(same_bits(ta[i].box().x, tb[i].box().x));
-    REQUIRE(ta[i].hits() == tb[i].hits());
-    REQUIRE(ta[i].consecutive_hits() == tb[i].consecutive_hits());
-    REQUIRE(ta[i].misses() == tb[i].misses());
-    REQUIRE(ta[i].age() == tb[i].age());
-    REQUIRE(ta[i].last_frame() == tb[i].last_frame());
-    REQUIRE(b.find(ta[i].id()) != nullptr);
-  }
-}
-
-void require_same_result(const FrameResult& a, const FrameResult& b) {
-  REQUIRE(a.frame == b.frame);
-  REQUIRE(a.detection_track == b.detection_track);
-  REQUIRE(a.births == b.births);
-  REQUIRE(a.removals == b.removals);
-}
+using agrimot::test::require_same_result;
+using agrimot::test::require_same_world;
 
 template <class Scalar>
 agrimot::Detection<Scalar> detection(Scalar x, Scalar y, Scalar z, Scalar var, int label) {
