@@ -15,13 +15,17 @@
 
 namespace {
 
-/// A short calibrated recording: `heights` levels of 3 viewpoints.
+/// A short calibrated recording: `heights` levels of 3 viewpoints, seen by the L515's colour
+/// camera at half its resolution (a quarter of the pixels to render and lift: what these checks of
+/// consistency look at does not depend on the resolution).
 agrimot::sim::SimulationConfig calibrated(int plant, int heights) {
   agrimot::sim::SimulationConfig c;
   c.seed = 1;
   c.plant = plant;
   c.heights = heights;
   c.viewpoints = 3;
+  const agrimot::PinholeCamera full = agrimot::PinholeCamera::l515_colour_960x540();
+  c.camera = {full.width / 2, full.height / 2, full.fx / 2, full.fy / 2, full.cx / 2, full.cy / 2};
   c.detector = agrimot::sim::DetectorMode::calibrated;
   return c;
 }
