@@ -13,7 +13,10 @@ set(AGRIMOT_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/agrimot")
 pybind11_add_module(agrimot_python MODULE
   src/module.cpp
   src/errors.cpp
-  src/assignment.cpp)
+  src/assignment.cpp
+  src/tracker.cpp
+  src/tracker_arrays.cpp
+  src/tracker_config.cpp)
 target_link_libraries(agrimot_python PRIVATE agrimot::agrimot agrimot::io agrimot_warnings)
 set_target_properties(agrimot_python PROPERTIES
   OUTPUT_NAME _agrimot

@@ -8,9 +8,12 @@ derives from :class:`agrimot.Error`; :class:`agrimot.InvalidArgument` and
 
 from ._agrimot import (
     Error,
+    FrameResult,
     InvalidArgument,
     NumericalError,
     ParseError,
+    TrackArrays,
+    Tracker,
     __version__,
     linear_sum_assignment,
     sparse_assignment,
@@ -18,9 +21,12 @@ from ._agrimot import (
 
 __all__ = [
     "Error",
+    "FrameResult",
     "InvalidArgument",
     "NumericalError",
     "ParseError",
+    "TrackArrays",
+    "Tracker",
     "__version__",
     "linear_sum_assignment",
     "sparse_assignment",

@@ -12,4 +12,8 @@ void bind_errors(pybind11::module_& m);
 /// agrimot.linear_sum_assignment (scipy's drop-in) and agrimot.sparse_assignment.
 void bind_assignment(pybind11::module_& m);
 
+/// agrimot.Tracker (the double-precision constant-position 3D tracker) with agrimot.FrameResult
+/// and agrimot.TrackArrays, its results as numpy arrays.
+void bind_tracker(pybind11::module_& m);
+
 }  // namespace agrimot_python

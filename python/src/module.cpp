@@ -8,4 +8,5 @@ PYBIND11_MODULE(_agrimot, m) {
   m.attr("__version__") = AGRIMOT_VERSION_STRING;
   agrimot_python::bind_errors(m);
   agrimot_python::bind_assignment(m);
+  agrimot_python::bind_tracker(m);
 }
