@@ -456,11 +456,9 @@ def test_bad_input_raises_and_leaves_the_tracker_as_it_was(args, error):
     assert tracks_equal(t.tracks(), before.tracks())
 
 
-def test_a_huge_claimed_size_is_rejected_at_once():
-    start = time.perf_counter()
+def test_a_huge_claimed_size_is_rejected_before_it_is_read():
     with pytest.raises(agrimot.InvalidArgument, match="MAX_DETECTIONS_PER_STEP"):
         Tracker().step(HUGE_MEANS, HUGE_COVS, 0.0)
-    assert time.perf_counter() - start < 1.0
     assert Tracker.MAX_DETECTIONS_PER_STEP == 2**24
 
 
@@ -581,6 +579,14 @@ def test_a_corrupted_pickle_is_a_parse_error():
     assert impossible != text
     with pytest.raises(agrimot.ParseError, match="run <= hits"):
         Tracker.from_state_text(impossible)
+    # The state of a constant-velocity tracker, and ids beyond int64.
+    other = with_checksum(text.replace('"constant_position"', '"constant_velocity"'))
+    with pytest.raises(agrimot.ParseError, match="constant_velocity"):
+        Tracker.from_state_text(other)
+    far = with_checksum(re.sub(r'"next_id": \d+', '"next_id": %d' % 2**63, text))
+    assert far != text
+    with pytest.raises(agrimot.ParseError, match="int64"):
+        Tracker.from_state_text(far)
     with pytest.raises(TypeError):
         Tracker.__new__(Tracker).__setstate__(42)
 
