@@ -19,6 +19,10 @@ set(AGRIMOT_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/agrimot")
 pybind11_add_module(agrimot_python MODULE
   src/module.cpp
   src/errors.cpp
+  src/assignment.cpp
+  src/tracker.cpp
+  src/tracker_arrays.cpp
+  src/tracker_config.cpp
   src/perception.cpp
   src/camera.cpp
   src/sphere_fit.cpp

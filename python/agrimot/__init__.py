@@ -8,19 +8,18 @@ derives from :class:`agrimot.Error`; :class:`agrimot.InvalidArgument` and
 
 from ._agrimot import (
     Error,
+    FrameResult,
     InvalidArgument,
+    LiftResult,
     NumericalError,
     ParseError,
-    __version__,
-)
-
-# --- perception ---
-from ._agrimot import (
-    LiftResult,
     PinholeCamera,
     SimulatedFrame,
     SimulatedPlant,
     SphereFit,
+    TrackArrays,
+    Tracker,
+    __version__,
     count_errors,
     depth_to_cloud,
     evaluate_mot,
@@ -28,22 +27,26 @@ from ._agrimot import (
     fit_sphere,
     lift,
     lift_config,
+    linear_sum_assignment,
     seen_object_counts,
     simulate_plant,
+    sparse_assignment,
 )
 
 __all__ = [
     "Error",
+    "FrameResult",
     "InvalidArgument",
+    "LiftResult",
     "NumericalError",
     "ParseError",
-    "__version__",
-    # --- perception ---
-    "LiftResult",
     "PinholeCamera",
     "SimulatedFrame",
     "SimulatedPlant",
     "SphereFit",
+    "TrackArrays",
+    "Tracker",
+    "__version__",
     "count_errors",
     "depth_to_cloud",
     "evaluate_mot",
@@ -51,6 +54,8 @@ __all__ = [
     "fit_sphere",
     "lift",
     "lift_config",
+    "linear_sum_assignment",
     "seen_object_counts",
     "simulate_plant",
+    "sparse_assignment",
 ]

@@ -9,6 +9,13 @@ namespace agrimot_python {
 /// agrimot.Error and its subclasses, and the translation of every agrimot::Error into them.
 void bind_errors(pybind11::module_& m);
 
+/// agrimot.linear_sum_assignment (scipy's drop-in) and agrimot.sparse_assignment.
+void bind_assignment(pybind11::module_& m);
+
+/// agrimot.Tracker (the double-precision constant-position 3D tracker) with agrimot.FrameResult
+/// and agrimot.TrackArrays, its results as numpy arrays.
+void bind_tracker(pybind11::module_& m);
+
 /// agrimot.lift (Algorithm 1), agrimot.lift_config, agrimot.fit_sphere, agrimot.PinholeCamera and
 /// agrimot.depth_to_cloud.
 void bind_perception(pybind11::module_& m);
