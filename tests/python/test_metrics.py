@@ -13,7 +13,9 @@ from numpy.lib.stride_tricks import as_strided
 
 import agrimot
 
-DATA = pathlib.Path(os.environ.get("AGRIMOT_TEST_DATA_DIR", pathlib.Path(__file__).parents[1] / "data"))
+DATA = pathlib.Path(
+    os.environ.get("AGRIMOT_TEST_DATA_DIR", pathlib.Path(__file__).parents[1] / "data")
+)
 MOT = DATA / "mot-real"
 SEQUENCES = ("TUD-Campus", "TUD-Stadtmitte")
 
@@ -286,7 +288,8 @@ def test_count_errors_rejects_bad_counts():
     with pytest.raises(TypeError):
         agrimot.count_errors([1j], [1])
     # Counts kept as floats are read as the integers they are.
-    assert agrimot.count_errors([4.0], np.array([3.0], np.float32)) == agrimot.count_errors([4], [3])
+    as_floats = agrimot.count_errors([4.0], np.array([3.0], np.float32))
+    assert as_floats == agrimot.count_errors([4], [3])
 
 
 def test_seen_object_counts_by_hand():
