@@ -427,10 +427,15 @@ def test_lift_results_feed_the_tracker():
     assert r.scores.shape == (1,) and r.labels.shape == (1,)
     np.testing.assert_array_equal(r.covs, np.transpose(r.covs, (0, 2, 1)))
     assert np.all(np.linalg.eigvalsh(r.covs) > 0)
-    if not hasattr(agrimot, "Tracker"):
-        pytest.skip("agrimot.Tracker is not in this build")
     tracker = agrimot.Tracker()
-    tracker.step(r.means, r.covs, 0.0, boxes=r.boxes, labels=r.labels, scores=r.scores)
+    step = tracker.step(r.means, r.covs, 0.0, boxes=r.boxes, labels=r.labels, scores=r.scores)
+    # The first frame's detection starts a track where it was lifted, with its box and label.
+    tracks = tracker.tracks()
+    np.testing.assert_array_equal(step.detection_track_ids, tracks.ids)
+    np.testing.assert_array_equal(tracks.means, r.means)
+    np.testing.assert_array_equal(tracks.covs, r.covs)
+    np.testing.assert_array_equal(tracks.boxes, r.boxes)
+    np.testing.assert_array_equal(tracks.labels, r.labels)
 
 
 def test_no_detection_gives_empty_arrays():

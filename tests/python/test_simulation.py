@@ -123,22 +123,36 @@ def test_frames_are_the_same_every_time():
     assert len(list(a)) == len(a) == 10
 
 
-def test_a_python_loop_over_a_plant_collects_what_evaluation_needs():
-    plant = agrimot.simulate_plant(heights=1, viewpoints=4, detector="oracle", camera=QUARTER)
-    gt = []
-    counts = {"in": 0, "rejected": 0, "non_valid_sphere": 0, "outside_roi": 0, "out": 0}
+def test_a_python_loop_lifts_simulated_frames_tracks_and_evaluates():
+    # docs/python.md's worked example on the oracle: exact detections of every visible tomato.
+    plant = agrimot.simulate_plant(heights=2, detector="oracle")
+    tracker = agrimot.Tracker("recommended")
+    gt, output, confirmed = [], [], []
     for f in plant:
         r = agrimot.lift(f.cloud, f.masks, f.boxes, f.scores, f.labels, pose=f.pose)
-        for key in counts:
-            counts[key] += r.counts[key]
+        step = tracker.step(r.means, r.covs, f.stamp, boxes=r.boxes, labels=r.labels,
+                            scores=r.scores)
+        kept = step.confirmed
+        ids = step.detection_track_ids[kept]
+        output.append(np.column_stack([np.full(len(ids), f.index), ids, r.boxes[kept]]))
         gt.append(f.mot_gt)
-    gt = np.vstack(gt)
-    assert counts["in"] == len(gt) and counts["out"] <= counts["in"]
-    # The ground truth evaluated against itself is perfect.
-    m = agrimot.evaluate_mot(gt, gt)
-    assert m["HOTA"] == pytest.approx(1) and m["MOTA"] == 1 and m["IDF1"] == 1
+        confirmed.append(len(tracker.tracks(confirmed_only=True).ids))
+    gt, output = np.vstack(gt), np.vstack(output)
+    m = agrimot.evaluate_mot(gt, output)
+    # Each track follows one tomato: no switch, no false positive; a tomato is missed only while
+    # its track is tentative (its first sighting, n_init = 1), so at least once.
+    assert m["IDSW"] == 0 and m["FP"] == 0
+    fruits = np.unique(gt[:, 1])
+    assert m["FN"] >= len(fruits)
+    # The world model: one confirmed track per tomato seen twice, at its centre.
+    tracks = tracker.tracks(confirmed_only=True)
+    nearest = [np.linalg.norm(plant.fruit_centers - mu, axis=1) for mu in tracks.means]
+    assert max(d.min() for d in nearest) < 1e-4
+    assert len({int(np.argmin(d)) for d in nearest}) == len(tracks.ids) <= len(fruits)
     seen = agrimot.seen_object_counts(gt)
-    assert seen[-1] == len(np.unique(gt[:, 1]))
+    assert seen[-1] == len(fruits) and np.all(np.asarray(confirmed) <= seen)
+    counting = agrimot.count_errors(seen, confirmed)
+    assert counting["frames"] == len(plant) and counting["MPE"] >= 0
 
 
 def test_bad_settings_and_indices_raise():
