@@ -52,18 +52,13 @@ std::string state_text(TrackerHandle& self) {
 /// `name` in errors. ParseError for text that is cut short, corrupted (the checksum), not a state
 /// of this tracker's model, or a state no tracker can be in.
 std::unique_ptr<TrackerHandle> from_state_text(const std::string& text, const std::string& name) {
-  namespace detail = agrimot::io::detail;
-  using Model = agrimot::Tracker3d::ModelType;
-  detail::check_tracker_state_checksum(text, name);
-  const nlohmann::json doc = detail::parse_json_text(text, name);
   const auto state =
-      detail::parse_in_file(name, [&] { return detail::tracker_state_from_json<Model>(doc); });
+      agrimot::io::tracker_state_from_text<agrimot::Tracker3d::ModelType>(text, name);
   // Ids reach Python as int64.
   if (state.next_id > static_cast<agrimot::TrackId>(std::numeric_limits<std::int64_t>::max())) {
     throw agrimot::ParseError(name, 0, "next_id is beyond the int64 track ids of agrimot.Tracker");
   }
-  return std::make_unique<TrackerHandle>(
-      detail::parse_in_file(name, [&] { return agrimot::Tracker3d(state); }));
+  return std::make_unique<TrackerHandle>(agrimot::Tracker3d(state));
 }
 
 /// An independent tracker with the same world model, counters and settings.

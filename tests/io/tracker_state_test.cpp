@@ -297,6 +297,23 @@ TEST_CASE("A state file cut short or with a byte changed: ParseError", "[io][tra
   });
 }
 
+TEST_CASE("A state kept as text reads back as the file does", "[io][tracker_state]") {
+  using Model = agrimot::ConstantPosition<double, 3>;
+  const agrimot::Tracker3d tracker = small_tracker();
+  const std::string text = agrimot::io::tracker_state_file_text(tracker.state());
+  const agrimot::Tracker3d restored(agrimot::io::tracker_state_from_text<Model>(text, "pickle"));
+  agrimot::test::require_same_world(restored, tracker);
+  // The checksum, the model and the state's consistency are checked as for a file, and the name
+  // given stands for the file in the error.
+  std::string flipped = text;
+  flipped[text.size() / 2] = static_cast<char>(flipped[text.size() / 2] ^ 1);
+  require_parse_error_naming(
+      "pickle", "", [&] { agrimot::io::tracker_state_from_text<Model>(flipped, "pickle"); });
+  require_parse_error_naming("pickle", "", [&] {
+    agrimot::io::tracker_state_from_text<agrimot::ConstantVelocity<double, 3>>(text, "pickle");
+  });
+}
+
 TEST_CASE("A state file of another model or scalar is rejected", "[io][tracker_state]") {
   const agrimot::test::ScratchDir dir("tracker_state");
   const std::string file = (dir / "state.json").string();

@@ -281,11 +281,15 @@ TrackerState<Model> tracker_state_from_json(const nlohmann::json& doc) {
 
 /// The TrackerState in the file at `path`, not yet checked by a tracker.
 template <class Model>
+TrackerState<Model> tracker_state_fields(const std::string& text, const std::string& name) {
+  check_tracker_state_checksum(text, name);
+  const nlohmann::json doc = parse_json_text(text, name);
+  return parse_in_file(name, [&] { return tracker_state_from_json<Model>(doc); });
+}
+
+template <class Model>
 TrackerState<Model> read_tracker_state_fields(const std::string& path) {
-  const std::string text = read_text_file(path);
-  check_tracker_state_checksum(text, path);
-  const nlohmann::json doc = parse_json_text(text, path);
-  return parse_in_file(path, [&] { return tracker_state_from_json<Model>(doc); });
+  return tracker_state_fields<Model>(read_text_file(path), path);
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder: written, flushed to the
@@ -356,6 +360,17 @@ TrackerState<Model> read_tracker_state(const std::string& path) {
   TrackerState<Model> state = detail::read_tracker_state_fields<Model>(path);
   // Checked as a tracker checks it, so that a state read here always builds one.
   detail::parse_in_file(path, [&] { return Tracker<Model>(state).frame(); });
+  return state;
+}
+
+/// The TrackerState in `text`, the content of a state file (tracker_state_file_text() of a
+/// state), for a tracker of motion model `Model`: what read_tracker_state() does once it has read
+/// the file, for a caller that keeps states elsewhere (a database, a message, a Python pickle).
+/// `name` stands for the file in errors. Throws ParseError as read_tracker_state() does.
+template <class Model>
+TrackerState<Model> tracker_state_from_text(const std::string& text, const std::string& name) {
+  TrackerState<Model> state = detail::tracker_state_fields<Model>(text, name);
+  detail::parse_in_file(name, [&] { return Tracker<Model>(state).frame(); });
   return state;
 }
 
