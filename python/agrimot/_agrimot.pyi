@@ -1,9 +1,25 @@
 """Type stub of agrimot's C++ extension, agrimot._agrimot (one section per part)."""
 
-from typing import Any, Tuple, overload
+from typing import Any, ClassVar, Dict, Optional, Tuple, Union, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+__version__: str
+
+# --- errors ---
+
+class Error(Exception):
+    """Base class of every error agrimot raises."""
+
+class InvalidArgument(Error, ValueError):
+    """An argument of the wrong shape, size, dtype or value."""
+
+class ParseError(Error, ValueError):
+    """A file or string that is not in the expected format."""
+
+class NumericalError(Error, ArithmeticError):
+    """A computation whose result would be meaningless."""
 
 # --- assign ---
 
@@ -33,8 +49,6 @@ def sparse_assignment(
     ...
 
 # --- tracker ---
-
-from typing import ClassVar, Dict, Optional, Union
 
 class FrameResult:
     """What one Tracker.step did, as numpy arrays (N detections)."""
