@@ -42,7 +42,9 @@ set_target_properties(agrimot_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY_DEBUG "${AGRIMOT_PYTHON_PACKAGE_DIR}"
   LIBRARY_OUTPUT_DIRECTORY_RELEASE "${AGRIMOT_PYTHON_PACKAGE_DIR}"
   LIBRARY_OUTPUT_DIRECTORY_RELWITHDEBINFO "${AGRIMOT_PYTHON_PACKAGE_DIR}"
-  CXX_VISIBILITY_PRESET hidden)
+  CXX_VISIBILITY_PRESET hidden
+  UNITY_BUILD ON
+  UNITY_BUILD_BATCH_SIZE 0)
 # The Python interpreter is not built with the sanitizers, so an instrumented extension could not
 # be loaded into it: the bindings are compiled without them (the library code they call is tested
 # instrumented by the C++ tests), and optimised in Debug builds so that the Python tests' thousands

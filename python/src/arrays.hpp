@@ -25,6 +25,11 @@ namespace py = pybind11;
 /// A C-contiguous float64 array of Python's floats.
 using Float64Array = py::array_t<double, py::array::c_style>;
 
+/// A new C-contiguous float64 array of `shape`, uninitialised.
+inline py::array_t<double> new_float64_array(std::initializer_list<py::ssize_t> shape) {
+  return py::array_t<double>(std::vector<py::ssize_t>(shape));
+}
+
 /// "(3, 4)" for an array of that shape, for messages.
 inline std::string shape_text(const py::array& a) {
   std::string text = "(";

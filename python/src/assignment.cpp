@@ -31,7 +31,7 @@ using RowMajorMap =
     Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
 using ColMajorMap =
     Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>>;
-using Int64Array = py::array_t<std::int64_t>;
+using IndexArray = py::array_t<std::int64_t>;
 using Entry = agrimot::SparseCost::Entry;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
@@ -124,8 +124,8 @@ std::pair<std::ptrdiff_t, std::ptrdiff_t> element_strides(const py::array& a) {
 /// InvalidArgument("cost matrix is infeasible") when forbidden pairs left fewer.
 py::tuple full_assignment_indices(const agrimot::Assignment& result, int rows, int cols) {
   const int pairs = std::min(rows, cols);
-  Int64Array row_ind(pairs);
-  Int64Array col_ind(pairs);
+  IndexArray row_ind(pairs);
+  IndexArray col_ind(pairs);
   std::int64_t* r = row_ind.mutable_data();
   std::int64_t* c = col_ind.mutable_data();
   int k = 0;
@@ -154,7 +154,7 @@ py::tuple linear_sum_assignment(const py::object& cost_matrix, const py::object&
   require_real_dtype(given, "cost_matrix");
   const int rows = checked_extent(given.shape(0), "linear_sum_assignment: cost_matrix's rows");
   const int cols = checked_extent(given.shape(1), "linear_sum_assignment: cost_matrix's columns");
-  if (rows == 0 || cols == 0) return py::make_tuple(Int64Array(0), Int64Array(0));
+  if (rows == 0 || cols == 0) return py::make_tuple(IndexArray(0), IndexArray(0));
 
   // The solver works in place on row-major storage with rows <= cols, and on column-major storage
   // with rows >= cols (the row-major storage of the transpose); a copy, when one is needed, is
@@ -465,8 +465,8 @@ py::tuple sparse_assignment(const py::object& rows, const py::object& cols, cons
     answer = solve_sparse(in, maximise);
   }
   const auto n = static_cast<py::ssize_t>(answer.rows.size());
-  Int64Array row_ind(n);
-  Int64Array col_ind(n);
+  IndexArray row_ind(n);
+  IndexArray col_ind(n);
   std::copy(answer.rows.begin(), answer.rows.end(), row_ind.mutable_data());
   std::copy(answer.cols.begin(), answer.cols.end(), col_ind.mutable_data());
   return py::make_tuple(std::move(row_ind), std::move(col_ind));

@@ -53,11 +53,6 @@ py::array string_array(const std::vector<const char*>& values) {
   return py::module_::import("numpy").attr("array")(items, py::arg("dtype") = "<U11");
 }
 
-/// A float64 array of `shape`, uninitialised.
-py::array_t<double> shaped(std::initializer_list<py::ssize_t> shape) {
-  return py::array_t<double>(std::vector<py::ssize_t>(shape));
-}
-
 /// lift on the cloud's float32 or float64 points in place, with the GIL released.
 template <class Scalar>
 agrimot::LiftResult run_lift(const std::vector<agrimot::Detection2d>& detections,
@@ -73,11 +68,11 @@ agrimot::LiftResult run_lift(const std::vector<agrimot::Detection2d>& detections
 LiftOutput lift_output(const agrimot::LiftResult& r) {
   const auto m = static_cast<py::ssize_t>(r.detections.size());
   const auto k = static_cast<py::ssize_t>(r.status.size());
-  py::array_t<double> means = shaped({m, 3});
-  py::array_t<double> covs = shaped({m, 3, 3});
-  py::array_t<double> boxes = shaped({m, 4});
-  py::array_t<double> scores = shaped({m});
-  py::array_t<double> radius = shaped({m});
+  py::array_t<double> means = new_float64_array({m, 3});
+  py::array_t<double> covs = new_float64_array({m, 3, 3});
+  py::array_t<double> boxes = new_float64_array({m, 4});
+  py::array_t<double> scores = new_float64_array({m});
+  py::array_t<double> radius = new_float64_array({m});
   py::array_t<std::int64_t> labels(m);
   py::array_t<std::int64_t> input_index(m);
   py::array_t<std::int64_t> output_index(k);

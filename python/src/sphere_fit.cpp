@@ -49,11 +49,6 @@ const char* status_name(agrimot::SphereFitStatus s) {
   return "unknown";
 }
 
-/// A float64 array of `shape`, uninitialised.
-py::array_t<double> shaped(std::initializer_list<py::ssize_t> shape) {
-  return py::array_t<double>(std::vector<py::ssize_t>(shape));
-}
-
 /// agrimot.fit_sphere: the options and points checked, then the fit with the GIL released.
 FitResult fit_sphere_py(const py::object& points, const std::string& residual, int max_iterations,
                         double step_tolerance, double degeneracy_tolerance, bool ransac,
@@ -92,8 +87,8 @@ FitResult fit_sphere_py(const py::object& points, const std::string& residual, i
     fit = agrimot::fit_sphere(pts, o);
   }
   FitResult r;
-  r.center = shaped({3});
-  r.center_cov = shaped({3, 3});
+  r.center = new_float64_array({3});
+  r.center_cov = new_float64_array({3, 3});
   for (int i = 0; i < 3; ++i) {
     r.center.mutable_at(i) = fit.center(i);
     for (int j = 0; j < 3; ++j) r.center_cov.mutable_at(i, j) = fit.center_cov(i, j);
