@@ -43,6 +43,8 @@ set_target_properties(agrimot_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY_RELEASE "${AGRIMOT_PYTHON_PACKAGE_DIR}"
   LIBRARY_OUTPUT_DIRECTORY_RELWITHDEBINFO "${AGRIMOT_PYTHON_PACKAGE_DIR}"
   CXX_VISIBILITY_PRESET hidden
+  # One translation unit: pybind11 and the library's templates are compiled once, not once per
+  # source (61 s of CPU instead of 184 s for the sixteen sources, clang++ -O1).
   UNITY_BUILD ON
   UNITY_BUILD_BATCH_SIZE 0)
 # The Python interpreter is not built with the sanitizers, so an instrumented extension could not

@@ -1,8 +1,21 @@
 """Type stub of agrimot's C++ extension, agrimot._agrimot (one section per part)."""
 
-from typing import Any, ClassVar, Dict, Optional, Tuple, Union, overload
+import os
+from typing import (
+    Any,
+    ClassVar,
+    Dict,
+    Iterator,
+    Mapping,
+    Optional,
+    Sequence,
+    Tuple,
+    Union,
+    overload,
+)
 
 import numpy as np
+import numpy.typing as npt
 from numpy.typing import ArrayLike, NDArray
 
 __version__: str
@@ -136,11 +149,6 @@ class Tracker:
     def __setstate__(self, state: str) -> None: ...
 
 # --- perception ---
-
-import os
-from typing import Iterator, Mapping, Sequence
-
-import numpy.typing as npt
 
 _Camera = Union["PinholeCamera", Mapping[str, float], Sequence[float]]
 _Masks = Union[npt.ArrayLike, Sequence[Union[npt.ArrayLike, Mapping[str, Any]]]]
