@@ -15,6 +15,7 @@
 #include "agrimot/dataset/pinhole_camera.hpp"
 #include "agrimot/io/limits.hpp"
 #include "agrimot/sim/simulated_sequence.hpp"
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "perception_inputs.hpp"
 
@@ -47,11 +48,6 @@ struct FrameIterator {
   SimulatedPlant plant;
   std::size_t next = 0;
 };
-
-/// A float64 array of `shape`, uninitialised.
-py::array_t<double> doubles(std::initializer_list<py::ssize_t> shape) {
-  return py::array_t<double>(std::vector<py::ssize_t>(shape));
-}
 
 /// The cloud as an (H, W, 3) float32 array that owns it (no copy).
 py::array cloud_array(agrimot::PointCloud<float>&& cloud) {
@@ -87,8 +83,8 @@ SimulatedFrame frame_of(const SimulatedPlant& plant, py::ssize_t k) {
   py::array_t<bool> masks({nd, static_cast<py::ssize_t>(h), static_cast<py::ssize_t>(w)});
   bool* m = masks.mutable_data();
   std::fill(m, m + masks.size(), false);
-  py::array_t<double> boxes = doubles({nd, 4});
-  py::array_t<double> scores = doubles({nd});
+  py::array_t<double> boxes = new_float64_array({nd, 4});
+  py::array_t<double> scores = new_float64_array({nd});
   py::array_t<std::int64_t> labels(nd);
   for (py::ssize_t j = 0; j < nd; ++j) {
     const agrimot::Detection2d& d = r.detections[static_cast<std::size_t>(j)];
@@ -113,10 +109,10 @@ SimulatedFrame frame_of(const SimulatedPlant& plant, py::ssize_t k) {
 
   const auto nt = static_cast<py::ssize_t>(r.truth.size());
   py::array_t<std::int64_t> ids(nt);
-  py::array_t<double> tboxes = doubles({nt, 4});
-  py::array_t<double> centers = doubles({nt, 3});
-  py::array_t<double> radii = doubles({nt});
-  py::array_t<double> gt = doubles({nt, 10});
+  py::array_t<double> tboxes = new_float64_array({nt, 4});
+  py::array_t<double> centers = new_float64_array({nt, 3});
+  py::array_t<double> radii = new_float64_array({nt});
+  py::array_t<double> gt = new_float64_array({nt, 10});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (py::ssize_t i = 0; i < nt; ++i) {
     const agrimot::TruthObject& t = r.truth[static_cast<std::size_t>(i)];
@@ -314,7 +310,8 @@ plant's tomatoes are known without rendering.
           "fruit_centers",
           [](const SimulatedPlant& p) {
             const auto& fruits = p.sequence->fruits();
-            py::array_t<double> out = doubles({static_cast<py::ssize_t>(fruits.size()), 3});
+            py::array_t<double> out =
+                new_float64_array({static_cast<py::ssize_t>(fruits.size()), 3});
             for (std::size_t i = 0; i < fruits.size(); ++i) {
               for (int c = 0; c < 3; ++c) {
                 out.mutable_at(static_cast<py::ssize_t>(i), c) = fruits[i].center(c);
