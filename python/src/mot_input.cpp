@@ -26,9 +26,6 @@ bool is_path(py::handle obj) {
          py::hasattr(obj, "__fspath__");
 }
 
-/// Every integer below 2^53 is exact in a double: the file reader's bound on frames and ids.
-constexpr double max_integer = 9007199254740992.0;
-
 /// The records of an (N, 6..10) array, checked row by row as parse_mot_line checks a line.
 std::vector<MotRecord> array_records(py::handle source, const std::string& name) {
   py::array a = py::array::ensure(source);
@@ -61,21 +58,11 @@ std::vector<MotRecord> array_records(py::handle source, const std::string& name)
       }
       f[c] = row[c];
     }
-    if (f[0] < 1 || f[0] != std::floor(f[0]) || f[0] > max_integer) {
-      throw InvalidArgument(where + ": frame must be an integer >= 1");
-    }
-    if (f[1] != std::floor(f[1]) || std::fabs(f[1]) > max_integer) {
-      throw InvalidArgument(where + ": id must be an integer");
-    }
-    if (f[4] < 0 || f[5] < 0) throw InvalidArgument(where + ": box width and height must be >= 0");
+    agrimot::io::detail::check_mot_values(f, [&](std::size_t, const std::string& what) {
+      throw InvalidArgument(where + ": " + what);
+    });
     MotRecord& r = out[i];
-    r.frame = static_cast<std::size_t>(f[0]);
-    r.id = static_cast<std::int64_t>(f[1]);
-    r.box = {f[2], f[3], f[4], f[5]};
-    r.conf = f[6];
-    r.x = f[7];
-    r.y = f[8];
-    r.z = f[9];
+    r = agrimot::io::detail::mot_record(f);
     const auto inserted = first_row.emplace(std::make_pair(r.frame, r.id), i);
     if (!inserted.second) {
       throw InvalidArgument(where + ": id " + std::to_string(r.id) + " appears twice in frame " +

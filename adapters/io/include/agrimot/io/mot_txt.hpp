@@ -60,6 +60,32 @@ inline std::vector<std::string_view> split_fields(std::string_view line) {
   return fields;
 }
 
+/// Checks a MOTChallenge row's ten finite values (frame, id, x, y, w, h, conf, world x, y, z):
+/// the frame an integer >= 1 and the id an integer, both exact in a double, and the box's width
+/// and height >= 0. On the first that is not, calls `fail(column, what)`, which must throw.
+template <class Fail>
+void check_mot_values(const double (&v)[10], const Fail& fail) {
+  constexpr double max_integer = 9007199254740992.0;  // 2^53: every integer below is exact
+  if (v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > max_integer) {
+    fail(0, "frame must be an integer >= 1");
+  }
+  if (v[1] != std::floor(v[1]) || std::fabs(v[1]) > max_integer) fail(1, "id must be an integer");
+  if (v[4] < 0 || v[5] < 0) fail(4, "box width and height must be >= 0");
+}
+
+/// The record of a row's ten values, checked by check_mot_values.
+inline MotRecord mot_record(const double (&v)[10]) {
+  MotRecord r;
+  r.frame = static_cast<std::size_t>(v[0]);
+  r.id = static_cast<std::int64_t>(v[1]);
+  r.box = {v[2], v[3], v[4], v[5]};
+  r.conf = v[6];
+  r.x = v[7];
+  r.y = v[8];
+  r.z = v[9];
+  return r;
+}
+
 /// Reads one MOTChallenge line; throws ParseError naming `file` and `line_no`.
 inline MotRecord parse_mot_line(std::string_view line, const std::string& file,
                                 std::size_t line_no) {
@@ -81,24 +107,11 @@ inline MotRecord parse_mot_line(std::string_view line, const std::string& file,
     }
     v[c] = *number;
   }
-  constexpr double max_integer = 9007199254740992.0;  // 2^53: every integer below is exact
-  if (v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > max_integer) {
+  check_mot_values(v, [&](std::size_t column, const std::string& what) {
     throw ParseError(file, line_no,
-                     "frame must be an integer >= 1: '" + std::string(fields[0]) + "'");
-  }
-  if (v[1] != std::floor(v[1]) || std::fabs(v[1]) > max_integer) {
-    throw ParseError(file, line_no, "id must be an integer: '" + std::string(fields[1]) + "'");
-  }
-  if (v[4] < 0 || v[5] < 0) throw ParseError(file, line_no, "box width and height must be >= 0");
-  MotRecord r;
-  r.frame = static_cast<std::size_t>(v[0]);
-  r.id = static_cast<std::int64_t>(v[1]);
-  r.box = {v[2], v[3], v[4], v[5]};
-  r.conf = v[6];
-  r.x = v[7];
-  r.y = v[8];
-  r.z = v[9];
-  return r;
+                     column < 2 ? what + ": '" + std::string(fields[column]) + "'" : what);
+  });
+  return mot_record(v);
 }
 
 struct FrameIdHash {
