@@ -128,8 +128,7 @@ center_cov are zero and inliers is empty: defined, never NaN.
       .def_readonly("center_cov", &FitResult::center_cov,
                     "Covariance (3, 3) of the centre: residual variance times the centre block "
                     "of the inverse Gauss-Newton matrix at the solution.")
-      .def_readonly("iterations", &FitResult::iterations,
-                    "Levenberg-Marquardt iterations of the final fit.")
+      .def_readonly("iterations", &FitResult::iterations, "Refinement iterations of the final fit.")
       .def("__repr__", [](const FitResult& r) {
         const py::object c = r.center.attr("tolist")();
         return "SphereFit(status='" + r.status + "', center=" + std::string(py::repr(c)) +
@@ -144,8 +143,9 @@ center_cov are zero and inliers is empty: defined, never NaN.
         py::arg("ransac_max_samples") = d.ransac_max_samples,
         py::arg("ransac_confidence") = d.ransac_confidence, py::arg("min_radius") = d.min_radius,
         py::arg("max_radius") = d.max_radius, py::arg("seed") = d.seed, R"doc(
-Fit a sphere to points: algebraic least squares, then Levenberg-Marquardt on the geometric
-residuals; with ransac=True, a seeded MSAC search for the inliers first.
+Fit a sphere to points: algebraic least squares, then the geometric refinement (Newton's method
+on the surface distances, Levenberg-Marquardt on the range residuals); with ransac=True, a seeded
+MSAC search for the inliers first.
 
 The keywords are the fields of agrimot::SphereFitOptions, with its defaults. Releases the GIL
 while it fits.
@@ -158,7 +158,7 @@ residual : {'surface', 'range'}
     What the refinement minimizes: the distance to the surface, or the distance along the ray
     from the origin (the camera centre) for points of a depth camera in its own frame.
 max_iterations : int
-    Levenberg-Marquardt iterations at most (0: the algebraic fit alone).
+    Refinement iterations at most, each ending with an accepted step (0: the algebraic fit alone).
 step_tolerance, degeneracy_tolerance : float
     Stop when a step moves by less than this fraction of the radius; eigenvalue fraction below
     which the points count as coplanar or collinear.

@@ -1,11 +1,15 @@
-// fit_sphere against the plain point-by-point fit of reference_sphere_fit.hpp: the same statuses,
-// inliers and iterations, and the same spheres within 1e-9 m (float: 1e-5 m), on noisy caps with
+// fit_sphere against the plain point-by-point fit of reference_sphere_fit.hpp, on noisy caps with
 // and without leaf points, under every combination of residual and RANSAC, and on degenerate
-// point sets.
+// point sets. Range-residual fits follow the reference's Levenberg–Marquardt path: the same
+// statuses, inliers and iterations, the same spheres within 1e-9 m (float: 1e-5 m). Surface fits
+// reach the minimum by Newton steps: against the reference given 2,000 iterations to converge,
+// the same statuses and inliers, the same spheres within 1e-9 m (float: 1e-5 m), and in all
+// fewer than half of the reference's iterations.
 
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -23,19 +27,35 @@ using Eigen::Vector3d;
 
 namespace {
 
+/// Iterations of the surface fits checked so far: fit_sphere's and the reference's.
+struct IterationTally {
+  long fast = 0;
+  long plain = 0;
+};
+
 template <class Scalar>
 void check_same(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts, const SphereFitOptions& o,
-                double tolerance) {
+                double tolerance, IterationTally& tally) {
+  const bool surface = o.residual == SphereResidual::surface;
+  SphereFitOptions converged = o;
+  if (surface) converged.max_iterations = 2000;
   const BasicSphereFit<Scalar> fast = agrimot::fit_sphere(pts, o);
-  const BasicSphereFit<Scalar> plain = ReferenceSphereFit<Scalar>(pts, o).fit();
+  const BasicSphereFit<Scalar> plain = ReferenceSphereFit<Scalar>(pts, converged).fit();
   REQUIRE(fast.status == plain.status);
   CHECK(fast.inliers == plain.inliers);
-  CHECK(fast.iterations == plain.iterations);
+  if (surface) {
+    tally.fast += fast.iterations;
+    tally.plain += plain.iterations;
+  } else {
+    CHECK(fast.iterations == plain.iterations);
+  }
   CHECK((fast.center - plain.center).norm() <= tolerance);
   CHECK(std::abs(fast.radius - plain.radius) <= tolerance);
   CHECK(std::abs(fast.rms - plain.rms) <= tolerance);
+  // The same JᵀJ at spheres within the tolerance: its inverse agrees to its conditioning.
   const Scalar cov_scale = std::max(Scalar(1e-30), plain.center_cov.cwiseAbs().maxCoeff());
-  CHECK((fast.center_cov - plain.center_cov).cwiseAbs().maxCoeff() <= 1e-6 * cov_scale);
+  const double cov_tolerance = std::is_same<Scalar, float>::value && surface ? 1e-2 : 1e-6;
+  CHECK((fast.center_cov - plain.center_cov).cwiseAbs().maxCoeff() <= cov_tolerance * cov_scale);
 }
 
 /// Every combination of residual and RANSAC, RANSAC with the lift's radius bounds.
@@ -73,18 +93,21 @@ std::vector<Vector3d> random_cap(std::mt19937_64& rng) {
 
 TEST_CASE("fit_sphere equals the plain reference fit on noisy caps with and without leaves") {
   std::mt19937_64 rng(20261217);
+  IterationTally tally;
   for (int trial = 0; trial < 40; ++trial) {
     const std::vector<Vector3d> pts = random_cap(rng);
     for (const SphereFitOptions& o : all_options()) {
       INFO("trial " << trial << ", " << pts.size() << " points, ransac " << o.ransac
                     << ", range residual " << (o.residual == SphereResidual::range));
-      check_same(pts, o, 1e-9);
+      check_same(pts, o, 1e-9, tally);
     }
   }
+  CHECK(2 * tally.fast < tally.plain);
 }
 
 TEST_CASE("fit_sphere of float points equals the plain reference fit in float") {
   std::mt19937_64 rng(7);
+  IterationTally tally;
   for (int trial = 0; trial < 10; ++trial) {
     const std::vector<Vector3d> pts = random_cap(rng);
     std::vector<Eigen::Vector3f> ptsf;
@@ -92,7 +115,7 @@ TEST_CASE("fit_sphere of float points equals the plain reference fit in float") 
     for (const Vector3d& p : pts) ptsf.push_back(p.cast<float>());
     for (const SphereFitOptions& o : all_options()) {
       INFO("trial " << trial << ", ransac " << o.ransac);
-      check_same(ptsf, o, 1e-5);
+      check_same(ptsf, o, 1e-5, tally);
     }
   }
 }
@@ -106,10 +129,11 @@ TEST_CASE("fit_sphere equals the plain reference fit on degenerate and tiny poin
       {{0, 0, 1}, {0.01, 0, 1}, {0, 0.01, 1}, {0.01, 0.01, 1}, {0.02, 0, 1}},  // a plane
       {{0.03, 0, 1}, {-0.03, 0, 1}, {0, 0.03, 1}, {0, 0, 0.97}},               // 4: exact
   };
+  IterationTally tally;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     for (const SphereFitOptions& o : all_options()) {
       INFO("set " << k << ", ransac " << o.ransac);
-      check_same(sets[k], o, 1e-9);
+      check_same(sets[k], o, 1e-9, tally);
     }
   }
 }

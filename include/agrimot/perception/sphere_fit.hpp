@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Sphere fitting for the visible cap of a fruit: a closed-form algebraic fit, Levenberg–Marquardt
-/// refinement of the geometric (point-to-surface) distances, and an optional seeded RANSAC stage
-/// for leaf or background points mixed into a mask.
+/// Sphere fitting for the visible cap of a fruit: a closed-form algebraic fit, geometric refinement
+/// (Newton's method on the point-to-surface distances, Levenberg–Marquardt on the range
+/// residuals), and an optional seeded RANSAC stage for leaf or background points mixed into a mask.
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +50,7 @@ enum class SphereResidual : std::uint8_t {
 struct SphereFitOptions {
   /// The residuals the geometric refinement minimizes.
   SphereResidual residual = SphereResidual::surface;
-  /// Levenberg–Marquardt iterations at most (0: the algebraic fit alone).
+  /// Refinement iterations at most, each ending with an accepted step (0: the algebraic fit alone).
   int max_iterations = 50;
   /// Refinement stops when a step moves centre and radius by less than this fraction of the radius.
   double step_tolerance = 1e-10;
@@ -100,7 +100,7 @@ struct BasicSphereFit {
   /// inverse Gauss–Newton matrix (JᵀJ)⁻¹ of the residuals at the solution. Large along the view
   /// ray for small caps.
   Matrix3 center_cov = Matrix3::Zero();
-  /// Levenberg–Marquardt iterations of the final fit (both stages with range residuals).
+  /// Refinement iterations of the final fit (both stages with range residuals).
   int iterations = 0;
 
   /// Whether a sphere was fitted (status ok).
@@ -379,6 +379,148 @@ RefinedSphere<Scalar> refine_sphere(const RefinementPoints<Scalar>& pts,
   return {c, r, cost, A, it};
 }
 
+/// Cost Σe², gradient g = Jᵀe, Gauss–Newton matrix A = JᵀJ and Hessian H = A + Σ e ∇²e of the
+/// surface residuals at one sphere (each half the cost's own gradient and Hessian).
+template <class Scalar>
+struct SurfacePass {
+  Scalar cost = 0;
+  Eigen::Matrix<Scalar, 4, 1> g = Eigen::Matrix<Scalar, 4, 1>::Zero();
+  Eigen::Matrix<Scalar, 4, 4> A = Eigen::Matrix<Scalar, 4, 4>::Zero();
+  Eigen::Matrix<Scalar, 4, 4> H = Eigen::Matrix<Scalar, 4, 4>::Zero();
+};
+
+/// One pass over the points at the sphere (c, r), summed in point order. With d = p − c,
+/// u = d/|d| and e = |d| − r, a point's gradient is j = (−u, −1) and e ∇²e = (e/|d|) [[I − uuᵀ, 0],
+/// [0, 0]], so that
+///   A = [[Σ uuᵀ, Σ u], [Σ uᵀ, n]],  g = −(Σ e u, Σ e),  H = A + [[Σ (e/|d|) (I − uuᵀ), 0], [0, 0]]
+///     = A with its centre block replaced by r Σ uuᵀ/|d| + Σ (e/|d|) I  (as 1 − e/|d| = r/|d|).
+/// These 21 sums are what a point adds; a point at the centre adds no direction (u and 1/|d| are
+/// taken as 0). Each block's columns are array expressions (several points per instruction where
+/// the processor can), the sums a loop in point order, so the pass is the same on every processor.
+template <class Scalar>
+SurfacePass<Scalar> surface_pass(const RefinementPoints<Scalar>& pts,
+                                 const Eigen::Matrix<Scalar, 3, 1>& c, Scalar r) {
+  using Column = typename ResidualBlock<Scalar>::Column;
+  using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+  Scalar cost = 0, se = 0, sa = 0;
+  Scalar su[3] = {0, 0, 0}, seu[3] = {0, 0, 0};
+  Scalar suu[6] = {0, 0, 0, 0, 0, 0}, swuu[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
+  Column ux, uy, uz, w, e;
+  for (Eigen::Index b = 0; b < pts.size(); b += ResidualBlock<Scalar>::capacity) {
+    const Eigen::Index n = std::min<Eigen::Index>(ResidualBlock<Scalar>::capacity, pts.size() - b);
+    const Column dx = pts.x.segment(b, n) - c.x();
+    const Column dy = pts.y.segment(b, n) - c.y();
+    const Column dz = pts.z.segment(b, n) - c.z();
+    const Column dist = correctly_rounded_sqrt(dx * dx + dy * dy + dz * dz);
+    e = dist - r;
+    w = (dist > 0).select(dist.inverse(), Scalar(0));
+    ux = dx * w;
+    uy = dy * w;
+    uz = dz * w;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar u[3] = {ux(i), uy(i), uz(i)};
+      cost += e(i) * e(i);
+      se += e(i);
+      sa += e(i) * w(i);
+      for (int k = 0; k < 3; ++k) {
+        su[k] += u[k];
+        seu[k] += e(i) * u[k];
+      }
+      const Scalar uu[6] = {u[0] * u[0], u[0] * u[1], u[0] * u[2],
+                            u[1] * u[1], u[1] * u[2], u[2] * u[2]};
+      for (int k = 0; k < 6; ++k) {
+        suu[k] += uu[k];
+        swuu[k] += w(i) * uu[k];
+      }
+    }
+  }
+  const auto symmetric = [](const Scalar* m) {
+    Matrix3 out;
+    out << m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5];
+    return out;
+  };
+  SurfacePass<Scalar> out;
+  out.cost = cost;
+  out.g << -seu[0], -seu[1], -seu[2], -se;
+  out.A.template topLeftCorner<3, 3>() = symmetric(suu);
+  out.A.template topRightCorner<3, 1>() << su[0], su[1], su[2];
+  out.A.template bottomLeftCorner<1, 3>() << su[0], su[1], su[2];
+  out.A(3, 3) = static_cast<Scalar>(pts.size());
+  out.H = out.A;
+  out.H.template topLeftCorner<3, 3>() = r * symmetric(swuu) + sa * Matrix3::Identity();
+  return out;
+}
+
+/// The surface fit's refinement: minimises Σ(|p − c| − r)² from (c0, r0) until a step moves
+/// centre and radius by at most `step_tolerance` · r, as refine_sphere does, in fewer passes.
+///
+/// This cost is smooth (away from a point at the centre), so Newton's step −H⁻¹g with the exact
+/// Hessian converges quadratically near the minimum: about six passes from the algebraic sphere
+/// where Levenberg–Marquardt's Gauss–Newton steps take 20 to 70, most of them cost passes for
+/// steps refused at the rounding floor. Where H is not positive definite, or Newton's step is
+/// refused, the iteration takes refine_sphere's damped step −(A + λ diag A)⁻¹g instead, its
+/// damping λ raised tenfold per refusal. A step is accepted when its cost is below the current
+/// one plus the rounding bound n·ε·cost of a sum of n non-negative terms: a smaller difference
+/// says nothing about which sphere is better, and refusing such steps would stop where the
+/// rounding of the sum hid the last steps rather than at the minimum. Each trial is one pass
+/// (surface_pass), whose sums the next step uses when the trial is accepted.
+///
+/// Both reach the one minimum of this cost from a start near it, to the tolerance; the range
+/// residual is not smooth where a ray grazes the sphere, and refine_sphere's path defines its fit.
+template <class Scalar>
+RefinedSphere<Scalar> newton_surface_sphere(const RefinementPoints<Scalar>& pts,
+                                            const Eigen::Matrix<Scalar, 3, 1>& c0, Scalar r0,
+                                            const SphereFitOptions& options) {
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
+  using Matrix4 = Eigen::Matrix<Scalar, 4, 4>;
+  const Scalar lambda_max = Scalar(1e16);
+  const Scalar step_tolerance = static_cast<Scalar>(options.step_tolerance);
+  const Scalar rounding = static_cast<Scalar>(pts.size()) * std::numeric_limits<Scalar>::epsilon();
+  Vector3 c = c0;
+  Scalar r = r0;
+  SurfacePass<Scalar> at = surface_pass(pts, c, r);
+  Scalar lambda = Scalar(1e-3);
+  int it = 0;
+  bool converged = false;
+  // True when the step was accepted and taken; sets converged instead when it is within the
+  // tolerance.
+  const auto take = [&](const Vector4& delta) {
+    if (!delta.allFinite()) return false;
+    if (delta.norm() <= step_tolerance * r) {
+      converged = true;
+      return false;
+    }
+    const Vector3 c_new = c + delta.template head<3>();
+    const Scalar r_new = r + delta(3);
+    if (!(r_new > 0)) return false;
+    SurfacePass<Scalar> trial = surface_pass(pts, c_new, r_new);
+    if (!(trial.cost <= at.cost + rounding * at.cost)) return false;
+    c = c_new;
+    r = r_new;
+    at = trial;
+    return true;
+  };
+  while (it < options.max_iterations && !converged) {
+    ++it;
+    const Eigen::LDLT<Matrix4> newton(at.H);
+    bool moved = newton.info() == Eigen::Success && (newton.vectorD().array() > 0).all() &&
+                 take(newton.solve(-at.g));
+    while (lambda <= lambda_max && !moved && !converged) {
+      Matrix4 damped = at.A;
+      damped.diagonal() *= 1 + lambda;
+      moved = take(damped.ldlt().solve(-at.g));
+      if (moved) {
+        lambda = std::max(lambda / 10, Scalar(1e-12));
+      } else if (!converged) {
+        lambda *= 10;
+      }
+    }
+    if (!moved) converged = true;  // no step lowers the cost: at the minimum to precision
+  }
+  return {c, r, at.cost, at.A, it};
+}
+
 /// s² (JᵀJ)⁻¹, centre block. Eigenvalues of JᵀJ are floored at 1e-14 of the largest, so a nearly
 /// flat cap gives a very large but finite covariance.
 template <class Scalar>
@@ -508,9 +650,11 @@ void check_sphere_fit_input(const std::vector<Eigen::Matrix<Scalar, 3, 1>>& pts,
 }  // namespace detail
 
 /// Fits a sphere to `pts` (see SphereFitOptions and BasicSphereFit): algebraic least squares, then
-/// geometric refinement by Levenberg–Marquardt (surface distances, then range residuals when
-/// options.residual says so); with options.ransac, first a seeded MSAC search,
-/// then the fit on its inliers, re-selecting the inliers of the refined sphere until they settle.
+/// geometric refinement: the minimum of the surface distances by Newton's method
+/// (detail::newton_surface_sphere), or, for range residuals, Levenberg–Marquardt on the surface
+/// distances and then on the range residuals (detail::refine_sphere); with options.ransac, first a
+/// seeded MSAC search, then the fit on its inliers, re-selecting the inliers of the refined sphere
+/// until they settle.
 /// Computed in the points' scalar (double, or float); a braced list of points is double.
 /// Throws InvalidArgument on a non-finite point or invalid options.
 ///
@@ -544,6 +688,7 @@ BasicSphereFit<Scalar> fit_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>
   const Scalar tolerance = static_cast<Scalar>(options.degeneracy_tolerance);
   const Scalar t = static_cast<Scalar>(options.inlier_threshold);
   detail::RefinementPoints<Scalar> used;
+  detail::RefinedSphere<Scalar> refined{};
   for (int round = 0;; ++round) {
     const detail::SphereEstimate<Scalar> start = detail::algebraic_sphere(pts, idx, tolerance);
     if (start.status != SphereFitStatus::ok) {
@@ -551,9 +696,15 @@ BasicSphereFit<Scalar> fit_sphere(const std::vector<Eigen::Matrix<Scalar, 3, 1>>
       return fit;
     }
     used.assign(pts, idx, options.residual);
-    detail::RefinedSphere<Scalar> refined =
-        detail::refine_sphere<SphereResidual::surface>(used, start.center, start.radius, options);
-    if (options.residual == SphereResidual::range) {
+    if (options.residual == SphereResidual::surface) {
+      // A re-selection round starts from the previous round's sphere, the minimum of nearly the
+      // same sum; both starts reach the one minimum of this round's sum.
+      const bool warm = round > 0 && options.max_iterations > 0;
+      refined = detail::newton_surface_sphere(used, warm ? refined.center : start.center,
+                                              warm ? refined.radius : start.radius, options);
+    } else {
+      refined =
+          detail::refine_sphere<SphereResidual::surface>(used, start.center, start.radius, options);
       const int surface_iterations = refined.iterations;
       refined = detail::refine_sphere<SphereResidual::range>(used, refined.center, refined.radius,
                                                              options);
