@@ -27,3 +27,7 @@ if(AGRIMOT_PCL_INCLUDE_DIR AND AGRIMOT_PCL_SEGMENTATION AND AGRIMOT_PCL_SAMPLE_C
 else()
   message(STATUS "agrimot: PCL not found, agrimot_perception_bench without the PCL cases (apt-get install libpcl-dev)")
 endif()
+
+# Full-precision fits and lifted detections, to compare two builds (compare_fit_dumps.py).
+add_executable(agrimot_fit_dump fit_dump.cpp)
+target_link_libraries(agrimot_fit_dump PRIVATE agrimot::agrimot agrimot::sim agrimot_warnings)

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,7 +46,7 @@ std::vector<MotRecord> array_records(py::handle source, const std::string& name)
   const auto rows = static_cast<std::size_t>(v.shape(0));
   const auto cols = static_cast<std::size_t>(v.shape(1));
   std::vector<MotRecord> out(rows);
-  std::map<std::pair<std::size_t, std::int64_t>, std::size_t> first_row;
+  agrimot::io::detail::FirstAppearance seen;
   for (std::size_t i = 0; i < rows; ++i) {
     const double* row = v.data() + i * cols;
     const std::string where = name + " row " + std::to_string(i);
@@ -63,12 +62,8 @@ std::vector<MotRecord> array_records(py::handle source, const std::string& name)
     });
     MotRecord& r = out[i];
     r = agrimot::io::detail::mot_record(f);
-    const auto inserted = first_row.emplace(std::make_pair(r.frame, r.id), i);
-    if (!inserted.second) {
-      throw InvalidArgument(where + ": id " + std::to_string(r.id) + " appears twice in frame " +
-                            std::to_string(r.frame) + " (first in row " +
-                            std::to_string(inserted.first->second) + ")");
-    }
+    seen.add(r, i, "in row",
+             [&](const std::string& what) { throw InvalidArgument(where + ": " + what); });
   }
   return out;
 }

@@ -52,6 +52,8 @@ TEST_CASE("MOT txt reads 6 to 10 columns with defaults for the missing ones", "[
 
 TEST_CASE("MOT txt rejects malformed lines with file and line", "[eval][mot_txt]") {
   CHECK(error_line("1,1,0,0,1,1\n1,2,0,0,1,1\n1,1,5,5,1,1\n") == 3);  // id 1 twice in frame 1
+  CHECK_THROWS_WITH(parse("1,1,0,0,1,1\n1,2,0,0,1,1\n1,1,5,5,1,1\n"),
+                    Catch::Contains("id 1 appears twice in frame 1 (first on line 1)"));
   CHECK(error_line("1,1,0,0,1,1\n2,1,0,zero,1,1\n") == 2);
   CHECK(error_line("1,1,0,0,-1,1\n") == 1);  // negative width
   CHECK(error_line("1,1,0,0,1,-0.5\n") == 1);

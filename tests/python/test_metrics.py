@@ -229,6 +229,10 @@ def test_bad_mot_input_raises():
             agrimot.evaluate_mot(gt, bad)
         with pytest.raises(agrimot.InvalidArgument):
             agrimot.evaluate_mot(bad, gt)
+    twice = rows((1, 1, 0, 0, 1, 1), (1, 2, 0, 0, 1, 1), (1, 1, 5, 5, 1, 1))
+    with pytest.raises(agrimot.InvalidArgument,
+                       match=r"tracker row 2: id 1 appears twice in frame 1 \(first in row 0\)"):
+        agrimot.evaluate_mot(gt, twice)
     with pytest.raises(TypeError):
         agrimot.evaluate_mot(gt, gt.astype(complex))
     with pytest.raises(TypeError):

@@ -325,7 +325,7 @@ struct RefinedSphere {
 
 /// Levenberg–Marquardt on the residuals of `kind`, Marquardt's diagonal scaling; steps that do
 /// not lower the cost or would make the radius non-positive are refused and the damping raised.
-/// Each candidate costs one pass over the points (sphere_pass).
+/// Each candidate costs one pass over the points (sphere_cost).
 template <SphereResidual kind, class Scalar>
 RefinedSphere<Scalar> refine_sphere(const RefinementPoints<Scalar>& pts,
                                     const Eigen::Matrix<Scalar, 3, 1>& c0, Scalar r0,
@@ -455,10 +455,10 @@ SurfacePass<Scalar> surface_pass(const RefinementPoints<Scalar>& pts,
 /// centre and radius by at most `step_tolerance` · r, as refine_sphere does, in fewer passes.
 ///
 /// This cost is smooth (away from a point at the centre), so Newton's step −H⁻¹g with the exact
-/// Hessian converges quadratically near the minimum: about six passes from the algebraic sphere
-/// where Levenberg–Marquardt's Gauss–Newton steps take 20 to 70, most of them cost passes for
-/// steps refused at the rounding floor. Where H is not positive definite, or Newton's step is
-/// refused, the iteration takes refine_sphere's damped step −(A + λ diag A)⁻¹g instead, its
+/// Hessian converges quadratically near the minimum: 5 to 6 iterations from the algebraic sphere
+/// on the benchmark caps, where refine_sphere takes 11 to 30, each with cost passes for the steps
+/// it refuses, many of them at the rounding floor. Where H is not positive definite, or Newton's
+/// step is refused, the iteration takes refine_sphere's damped step −(A + λ diag A)⁻¹g instead, its
 /// damping λ raised tenfold per refusal. A step is accepted when its cost is below the current
 /// one plus the rounding bound n·ε·cost of a sum of n non-negative terms: a smaller difference
 /// says nothing about which sphere is better, and refusing such steps would stop where the

@@ -121,6 +121,25 @@ struct FrameIdHash {
   }
 };
 
+/// Where each (frame, id) of a list of MOT rows first appeared, for the rule that an id appears
+/// once per frame: the text reader counts lines, agrimot.evaluate_mot's arrays count rows.
+class FirstAppearance {
+ public:
+  /// Throws, through fail(message), when r's id already appeared in r's frame; else records it
+  /// at `place`. `unit` names the places: "on line", "in row".
+  template <class Fail>
+  void add(const MotRecord& r, std::size_t place, const char* unit, const Fail& fail) {
+    const auto inserted = first_.emplace(std::make_pair(r.frame, r.id), place);
+    if (!inserted.second) {
+      fail("id " + std::to_string(r.id) + " appears twice in frame " + std::to_string(r.frame) +
+           " (first " + unit + " " + std::to_string(inserted.first->second) + ")");
+    }
+  }
+
+ private:
+  std::unordered_map<std::pair<std::size_t, std::int64_t>, std::size_t, FrameIdHash> first_;
+};
+
 }  // namespace detail
 
 /// Reads MOTChallenge lines from `in`; `name` is the file name used in errors. Blank lines are
@@ -129,19 +148,13 @@ struct FrameIdHash {
 /// negative width or height, and an id given twice in one frame.
 inline std::vector<MotRecord> parse_mot_txt(std::istream& in, const std::string& name) {
   std::vector<MotRecord> records;
-  std::unordered_map<std::pair<std::size_t, std::int64_t>, std::size_t, detail::FrameIdHash>
-      first_line;
+  detail::FirstAppearance seen;
   std::string line;
   for (std::size_t line_no = 1; std::getline(in, line); ++line_no) {
     if (detail::trim(line).empty()) continue;
     const MotRecord r = detail::parse_mot_line(line, name, line_no);
-    const auto inserted = first_line.emplace(std::make_pair(r.frame, r.id), line_no);
-    if (!inserted.second) {
-      throw ParseError(name, line_no,
-                       "id " + std::to_string(r.id) + " appears twice in frame " +
-                           std::to_string(r.frame) + " (first on line " +
-                           std::to_string(inserted.first->second) + ")");
-    }
+    seen.add(r, line_no, "on line",
+             [&](const std::string& what) { throw ParseError(name, line_no, what); });
     records.push_back(r);
   }
   if (in.bad()) throw ParseError(name, 0, "read error");
